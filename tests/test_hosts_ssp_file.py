@@ -6,6 +6,7 @@ from __future__ import annotations
 import difflib
 import hashlib
 import zipfile
+from xml.etree import ElementTree
 
 import pytest
 from fmpy.ssp.ssd import read_ssd
@@ -47,6 +48,50 @@ def test_ssd_validates_against_the_ssp_1_0_schema(ssp):
     ssd = read_ssd(str(ssp), validate=True)
     assert ssd.version == "1.0"
     assert not ssd.system.connectors, "no system-level connectors"
+
+
+SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+SSC = "{http://ssp-standard.org/SSP1/SystemStructureCommon}"
+OSP = "{http://opensimulationplatform.com/SSP/OSPAnnotations}"
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+OMS = "{" + OMS_NS + "}"
+
+
+def fmu_step_size(fmu) -> float:
+    with zipfile.ZipFile(fmu) as z:
+        root = ElementTree.fromstring(z.read("modelDescription.xml"))
+    return float(root.find("DefaultExperiment").get("stepSize"))
+
+
+@pytest.mark.parametrize("ssp, fmu", [(SSP, CONTROLLER_FMU), (HOVER_SSP, HOVER_CONTROLLER_FMU)])
+def test_system_carries_the_fixed_step_master_omsimulator_reads(ssp, fmu):
+    text = ssd_text(ssp)
+    # OMSimulator (pugixml) matches qualified names, so the prefixes are part of the format.
+    assert f'xmlns:oms="{OMS_NS}"' in text
+    assert "<oms:FixedStepMaster " in text and '<ssc:Annotation type="org.openmodelica">' in text
+    system = ElementTree.fromstring(text).find(f"{SSD}System")
+    # SSP 1.0 order: the system's annotations come last, after the connections.
+    assert [c.tag for c in system] == [f"{SSD}Elements", f"{SSD}Connections", f"{SSD}Annotations"]
+    # What OMSimulator looks at: the first ssc:Annotation, its type, then
+    # oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster.
+    annotation = system.find(f"{SSD}Annotations").find(f"{SSC}Annotation")
+    assert annotation.get("type") == "org.openmodelica"
+    assert [c.tag for c in annotation] == [f"{OMS}Annotations"]
+    information = annotation.find(f"{OMS}Annotations").findall(f"{OMS}SimulationInformation")
+    assert len(information) == 1 and not information[0].attrib
+    masters = list(information[0])
+    assert [m.tag for m in masters] == [f"{OMS}FixedStepMaster"]
+    # The three attributes OMSimulator's schema (oms.xsd) requires, and no others.
+    master = masters[0]
+    assert set(master.attrib) == {"description", "stepSize", "relativeTolerance"}
+    assert master.get("description") == "oms-ma"  # the only fixed-step master it knows
+    assert float(master.get("relativeTolerance")) > 0
+    # The same step as the one libcosim reads and as both FMUs' DefaultExperiment.
+    step = float(master.get("stepSize"))
+    experiment = ElementTree.fromstring(text).find(f"{SSD}DefaultExperiment")
+    osp = experiment.find(f"{SSD}Annotations/{SSC}Annotation/{OSP}Algorithm/{OSP}FixedStepAlgorithm")
+    assert step == float(osp.get("baseStepSize")) == 1e-3
+    assert step == fmu_step_size(PLANT_FMU) == fmu_step_size(fmu)
 
 
 def test_loop_is_wired_component_to_component_as_the_contract_says():

@@ -6,6 +6,8 @@
 //! connection end as a component's connector), no signal dictionaries, no parameter
 //! mappings. The namespace prefixes are the standard's `ssd`, `ssc`, `ssv` and must stay so:
 //! libcosim (Boost property tree) and ecos (pugixml) match element names with their prefix.
+//! Two vendor annotations carry the step size: OSP's on the default experiment (libcosim)
+//! and OpenModelica's on the system (OMSimulator, which opens no system without it).
 
 use std::fmt::Write;
 
@@ -93,7 +95,8 @@ pub struct System {
     pub connections: Vec<Connection>,
     pub stop_time: f64,
     /// The communication step the tests use; written as libcosim's fixed-step algorithm
-    /// annotation, which other hosts ignore.
+    /// annotation (on the default experiment) and as OMSimulator's fixed-step master (on the
+    /// system), each of which the other hosts ignore.
     pub step_size: f64,
 }
 
@@ -117,6 +120,16 @@ const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 const OSP_NS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// OMSimulator's namespace, as its own exports and `schema/oms.xsd` spell it. It, too, matches
+/// element names with their prefix (pugixml), so the prefix must be `oms`.
+pub const OMS_NS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+/// OMSimulator's fixed-step co-simulation master ("oms-ma"). Its importer accepts only the
+/// names of its own masters here; a system without one has no type and is refused.
+pub const OMS_FIXED_STEP_MASTER: &str = "oms-ma";
+/// The tolerance its schema requires on `FixedStepMaster`; the fixed-step master does not
+/// use it (only its variable-step masters do), so the value is OMSimulator's default.
+pub const OMS_RELATIVE_TOLERANCE: f64 = 1e-4;
 
 /// One element per line, two spaces per level, in schema order, so that each component's
 /// `source` sits alone on the line a user edits to swap the component.
@@ -130,7 +143,7 @@ pub fn to_xml(system: &System) -> String {
     line(
         0,
         &format!(
-            r#"<ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" xmlns:ssv="{SSV_NS}" xmlns:osp="{OSP_NS}" version="1.0" name="{}">"#,
+            r#"<ssd:SystemStructureDescription xmlns:ssd="{SSD_NS}" xmlns:ssc="{SSC_NS}" xmlns:ssv="{SSV_NS}" xmlns:osp="{OSP_NS}" xmlns:oms="{OMS_NS}" version="1.0" name="{}">"#,
             attr(&system.name)
         ),
     );
@@ -161,6 +174,7 @@ pub fn to_xml(system: &System) -> String {
         );
     }
     line(2, "</ssd:Connections>");
+    oms_annotation(&mut line, system.step_size);
     line(1, "</ssd:System>");
     line(
         1,
@@ -185,6 +199,34 @@ pub fn to_xml(system: &System) -> String {
     line(1, "</ssd:DefaultExperiment>");
     line(0, "</ssd:SystemStructureDescription>");
     x
+}
+
+/// OMSimulator's vendor annotation on the system: which master runs it, at which step.
+///
+/// OMSimulator 2.x takes the system's type from this annotation and refuses a system without
+/// one. Where it is read: the first `ssc:Annotation` of the system's `ssd:Annotations`, of
+/// type `org.openmodelica`, holding `oms:Annotations` / `oms:SimulationInformation` /
+/// `oms:FixedStepMaster` (older releases also read the `oms:SimulationInformation` without
+/// the `oms:Annotations` wrapper, and warn that it is deprecated). SSP 1.0 puts
+/// `ssd:Annotations` last in `ssd:System` and allows any vendor element inside one
+/// annotation; the attributes are the three `schema/oms.xsd` requires.
+fn oms_annotation(line: &mut impl FnMut(usize, &str), step_size: f64) {
+    line(2, "<ssd:Annotations>");
+    line(3, r#"<ssc:Annotation type="org.openmodelica">"#);
+    line(4, "<oms:Annotations>");
+    line(5, "<oms:SimulationInformation>");
+    line(
+        6,
+        &format!(
+            r#"<oms:FixedStepMaster description="{OMS_FIXED_STEP_MASTER}" stepSize="{}" relativeTolerance="{}"/>"#,
+            Value::Real(step_size).text(),
+            Value::Real(OMS_RELATIVE_TOLERANCE).text()
+        ),
+    );
+    line(5, "</oms:SimulationInformation>");
+    line(4, "</oms:Annotations>");
+    line(3, "</ssc:Annotation>");
+    line(2, "</ssd:Annotations>");
 }
 
 fn component(line: &mut impl FnMut(usize, &str), c: &Component, set_name: &str) {

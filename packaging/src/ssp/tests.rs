@@ -206,13 +206,63 @@ fn the_ssd_text_names_every_element_with_the_standard_prefixes() {
     let opened = xml.matches("<ssd:").count()
         + xml.matches("<ssv:").count()
         + xml.matches("<ssc:").count()
-        + xml.matches("<osp:").count();
+        + xml.matches("<osp:").count()
+        + xml.matches("<oms:").count();
     let closed = xml.matches("</ssd:").count()
         + xml.matches("</ssv:").count()
         + xml.matches("</ssc:").count()
-        + xml.matches("</osp:").count();
+        + xml.matches("</osp:").count()
+        + xml.matches("</oms:").count();
     let selfclosed = xml.matches("/>").count();
     assert_eq!(opened, closed + selfclosed);
+}
+
+/// The lines of `xml` from the one starting (after indentation) with `first` to the one
+/// starting with `last`, trimmed.
+fn block<'a>(xml: &'a str, first: &str, last: &str) -> Vec<&'a str> {
+    let lines: Vec<&str> = xml.lines().map(str::trim).collect();
+    let a = lines.iter().position(|l| l.starts_with(first)).unwrap();
+    let b = a + lines[a..].iter().position(|l| l.starts_with(last)).unwrap();
+    lines[a..=b].to_vec()
+}
+
+#[test]
+fn the_system_carries_omsimulators_fixed_step_master_last() {
+    for s in SYSTEMS {
+        let xml = to_xml(&s.system());
+        assert!(xml.contains(
+            r#"xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd""#
+        ));
+        // SSP 1.0: ssd:Annotations is the last child of ssd:System, after the connections;
+        // OMSimulator reads the first ssc:Annotation there, so it is the only one.
+        let tail = block(&xml, "</ssd:Connections>", "</ssd:System>");
+        assert_eq!(
+            tail,
+            [
+                "</ssd:Connections>",
+                "<ssd:Annotations>",
+                r#"<ssc:Annotation type="org.openmodelica">"#,
+                "<oms:Annotations>",
+                "<oms:SimulationInformation>",
+                r#"<oms:FixedStepMaster description="oms-ma" stepSize="0.001" relativeTolerance="0.0001"/>"#,
+                "</oms:SimulationInformation>",
+                "</oms:Annotations>",
+                "</ssc:Annotation>",
+                "</ssd:Annotations>",
+                "</ssd:System>",
+            ]
+        );
+        assert_eq!(xml.matches("<oms:FixedStepMaster ").count(), 1);
+    }
+}
+
+#[test]
+fn omsimulators_step_is_the_systems_step() {
+    let mut s = SYSTEMS[0].system();
+    s.step_size = 2.5e-4;
+    let xml = to_xml(&s);
+    assert!(xml.contains(r#"stepSize="0.00025""#), "{xml}");
+    assert!(xml.contains(r#"baseStepSize="0.00025""#), "{xml}");
 }
 
 #[test]
