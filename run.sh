@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/bootstrap.sh
 cargo run --quiet --release -p packaging
-export PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}"
+# .venv holds the package in editable mode: these run this checkout's sources on its FMUs.
 .venv/bin/python -m aerialarm.free_swing --out results
-.venv/bin/python -m aerialarm run --out results
+.venv/bin/aerialarm run --out results
 echo "results: $(ls results/*.png | wc -l) figures, results/metrics.md, results/metrics.json"

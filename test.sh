@@ -11,5 +11,4 @@ cargo test --quiet --workspace
 # One million 1 ms steps: affordable only optimized.
 cargo test --quiet --release -p robustness --test time_drift
 cargo run --quiet -p robustness --bin coverage_summary
-export PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}"
 .venv/bin/python -m pytest -q tests

@@ -1,21 +1,42 @@
-"""Command line: `python -m aerialarm run [NAME ...]`, `python -m aerialarm list`,
-`python -m aerialarm check FILE`, `python -m aerialarm byoc CONTROLLER.fmu`,
-`python -m aerialarm study SCENARIO -n N` (Monte Carlo on Dask)."""
+"""The `aerialarm` command (also `python -m aerialarm`): `aerialarm run [NAME ...]`,
+`aerialarm list`, `aerialarm check FILE`, `aerialarm byoc CONTROLLER.fmu`,
+`aerialarm study SCENARIO -n N` (Monte Carlo on Dask).
+
+`--fmu-dir DIR`, anywhere on the line, reads the FMUs from DIR (as AERIALARM_FMU_DIR does).
+"""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
-from . import CONTROLLER_FMU, PLANT_FMU
-from .scenario import ScenarioError, all_scenarios, load
+
+def _take_fmu_dir(argv: list[str]) -> list[str]:
+    """Applies `--fmu-dir` before anything reads the FMU paths (every subcommand's defaults
+    come from the package's FMU directory), and returns the other arguments."""
+    pre = argparse.ArgumentParser(add_help=False)
+    pre.add_argument("--fmu-dir", type=Path)
+    known, rest = pre.parse_known_args(argv)
+    if known.fmu_dir is not None:
+        from . import ENVIRONMENT_VARIABLE
+
+        os.environ[ENVIRONMENT_VARIABLE] = str(known.fmu_dir.expanduser().resolve())
+    return rest
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m aerialarm",
+    argv = _take_fmu_dir(sys.argv[1:] if argv is None else list(argv))
+    from . import CONTROLLER_FMU, PLANT_FMU, MissingFmus, require_fmus
+    from .scenario import ScenarioError, all_scenarios, load
+
+    parser = argparse.ArgumentParser(prog="aerialarm",
                                      description="Reproduce the report's studies with the "
-                                                 "AerialArm FMUs.")
+                                                 "AerialArm FMUs.",
+                                     epilog="--fmu-dir DIR (anywhere on the line, or the "
+                                            "environment variable AERIALARM_FMU_DIR): read the "
+                                            "FMUs from DIR instead of the build's target/fmu.")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run studies (all when none is named)")
     run.add_argument("names", nargs="*", help="scenario names or .toml paths")
@@ -54,9 +75,10 @@ def main(argv: list[str] | None = None) -> int:
         else:
             from .runner import run_all
 
+            require_fmus(args.plant, args.controller)
             names = args.names or [s.name for s in all_scenarios()]
             run_all(names, args.out, plant_fmu=args.plant, controller_fmu=args.controller)
-    except ScenarioError as error:
+    except (ScenarioError, MissingFmus) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     return 0

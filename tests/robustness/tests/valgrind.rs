@@ -1,10 +1,11 @@
 //! The closed loop (plant + controller, 2 s, every state function and a recovery) under
-//! valgrind memcheck: no error, no definitely lost byte. Skipped, saying so, where valgrind
-//! is not installed (CI has it).
+//! valgrind memcheck: no error, no definitely lost byte. valgrind is part of the suite
+//! (`scripts/bootstrap.sh` installs it), so a machine without it fails here, saying so,
+//! rather than passing a check it never made.
 
 use std::process::Command;
 
-fn memcheck(args: &[&str]) -> Option<(bool, String)> {
+fn memcheck(args: &[&str]) -> (bool, String) {
     let out = Command::new("valgrind")
         .args([
             "--tool=memcheck",
@@ -15,21 +16,20 @@ fn memcheck(args: &[&str]) -> Option<(bool, String)> {
         .arg(env!("CARGO_BIN_EXE_closed_loop"))
         .args(args)
         .output()
-        .ok()?;
+        .unwrap_or_else(|e| {
+            panic!("cannot run valgrind ({e}): scripts/bootstrap.sh installs it (apt valgrind)")
+        });
     let text = format!(
         "{}{}",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    Some((out.status.success(), text))
+    (out.status.success(), text)
 }
 
 #[test]
 fn the_closed_loop_is_clean_under_memcheck() {
-    let Some((ok, log)) = memcheck(&[]) else {
-        println!("SKIPPED: valgrind is not installed");
-        return;
-    };
+    let (ok, log) = memcheck(&[]);
     assert!(ok, "memcheck failed:\n{log}");
     assert!(log.contains("closed loop ok"), "{log}");
     assert!(log.contains("ERROR SUMMARY: 0 errors"), "{log}");
@@ -41,10 +41,7 @@ fn the_closed_loop_is_clean_under_memcheck() {
 
 #[test]
 fn memcheck_would_see_a_leaked_state() {
-    let Some((ok, log)) = memcheck(&["0.05", "--leak-a-state"]) else {
-        println!("SKIPPED: valgrind is not installed");
-        return;
-    };
+    let (ok, log) = memcheck(&["0.05", "--leak-a-state"]);
     assert!(!ok, "a leaked FMU state went unnoticed:\n{log}");
     assert!(
         log.contains("definitely lost:") && !log.contains("definitely lost: 0 bytes"),
