@@ -266,9 +266,15 @@ def external_scheduler(tmp_path):
                                    "--no-dashboard", "--scheduler-file", address_file],
                                   **common)]
     try:
+        # `python -c`, without a nanny (whose worker process would re-read site-packages):
+        # the venv may hold an editable install of this package, which the worker must not
+        # see.
+        hide = (f"import sys; sys.path[:] = [p for p in sys.path "
+                f"if not p.startswith({str(Path(__file__).parents[1] / 'python')!r})]; "
+                "from distributed.cli.dask_worker import main; main()")
         processes.append(subprocess.Popen(
-            [dask, "worker", "--scheduler-file", address_file, "--nthreads", "1",
-             "--nworkers", "1", "--no-dashboard"],
+            [sys.executable, "-c", hide, "--scheduler-file", address_file, "--nthreads", "1",
+             "--no-nanny", "--no-dashboard"],
             **{**common, "env": {**env, CACHE_ENV: str(tmp_path / "worker_cache")}}))
         with Client(scheduler_file=str(address_file), timeout=60) as c:
             c.wait_for_workers(1, timeout=60)

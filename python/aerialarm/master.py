@@ -19,7 +19,6 @@ controller acts on the measurement taken at t, the plant integrates the input co
 
 from __future__ import annotations
 
-import functools
 import math
 import time as wallclock
 from dataclasses import dataclass, field
@@ -29,8 +28,9 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from . import CONTROLLER_FMU, PLANT_FMU
-from .fmu import Fmu
-from .scenario import Scenario, Variant, deviated
+from .fmu import Fmu, describe
+from .isolation import FmuCrashed, run_in_child
+from .scenario import Scenario, Variant, deviated, label_key, whole_steps
 
 STATE = ["x1", "z1", "theta1", "theta12", "theta1m",
          "x1_dot", "z1_dot", "theta1_dot", "theta12_dot", "theta1m_dot"]
@@ -50,17 +50,27 @@ FLAT = [("x1", "x1_d"), ("z1", "z1_d"), ("theta12", "theta12_d")]
 DIVERGED_POSITION_ERROR = 1.0  # m beyond the initial error, far outside any tracking band
 DIVERGED_ATTITUDE = math.pi  # rad, upside down (the oscillation studies swing past 90°)
 
-#: Gains and options "named and documented by the implementation" (interface.md): a
-#: scenario may tune them for the project's controller; for a controller FMU that does not
-#: declare them (the hover LQR, a user's own) they are left out, with a note in the run's
-#: messages. Every other controller parameter is part of the contract and must exist.
-IMPLEMENTATION_PARAMETERS = ("lc_pole_x1", "lc_pole_z1", "lc_pole_theta12", "tg_pole_x1",
-                             "tg_pole_z1", "tg_pole_theta12", "u_t_floor", "zoh_compensation")
+#: The controller parameters of the contract (README, "Bring your own controller"): the
+#: only ones a study may expect of a controller. Everything else a scenario sets for the
+#: controller (the project controller's gains, trajectory shapes, options) is applied only
+#: to a controller that declares it, by name; a run notes what it could not apply
+#: (`RunResult.not_applied`), and so do the metrics.
+CONTRACT_PARAMETERS = (*MODEL_PARAMETERS, "elastic_joint", "trajectory", "t_g", "m_o",
+                       "known_object_mass", "osc_period", "osc_amplitude")
+
+#: What the project's FMUs say in their modelDescription.xml; any other FMU is foreign and
+#: runs in a child process (isolation.py).
+PROJECT_GENERATION_TOOL = "aerial_arm fmi_export"
 
 
-@functools.lru_cache(maxsize=None)
-def _declared(fmu_path: str) -> frozenset[str]:
-    return frozenset(v.name for v in read_model_description(fmu_path).modelVariables)
+def _declared(fmu_path) -> frozenset[str]:
+    return frozenset(v.name for v in describe(fmu_path).modelVariables)
+
+
+def is_project_fmu(fmu_path) -> bool:
+    description = describe(fmu_path)
+    return (description.generationTool == PROJECT_GENERATION_TOOL
+            and description.modelName.startswith("AerialArm"))
 
 
 def table_one(fmu_path=PLANT_FMU) -> dict:
@@ -87,7 +97,8 @@ class RunSpec:
 
     @property
     def key(self) -> str:
-        return f"{self.kind}_{self.variant}".replace(" ", "_").replace(".", "")
+        """The run's file name (scenario.label_key: unique among a scenario's variants)."""
+        return label_key(f"{self.kind} {self.variant}")
 
 
 @dataclass
@@ -97,6 +108,8 @@ class RunResult:
     verdict: str  # "stable" or "unstable: why"
     wall_time: float
     messages: list[str] = field(default_factory=list)
+    #: Controller parameters the scenario sets that this controller does not declare.
+    not_applied: list[str] = field(default_factory=list)
 
     @property
     def stable(self) -> bool:
@@ -159,38 +172,70 @@ def _spec(scenario: Scenario, variant: Variant, kind: str, nominal: dict,
                    controller=controller, duration=scenario.duration, step=scenario.step)
 
 
-def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU) -> RunResult:
-    """Runs one closed loop with the master algorithm of this module's docstring."""
+def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, *,
+                isolate: bool | None = None) -> RunResult:
+    """Runs one closed loop with the master algorithm of this module's docstring.
+
+    `isolate` (default: when either FMU is not one of this project's) runs it in a child
+    process: an FMU that crashes gives the verdict "unstable: the controller FMU crashed:
+    signal 11 (SIGSEGV)" and no samples, instead of taking the caller down."""
+    if isolate is None:
+        isolate = not (is_project_fmu(plant_fmu) and is_project_fmu(controller_fmu))
+    if not isolate:
+        return _co_simulate(spec, plant_fmu, controller_fmu)
     started = wallclock.perf_counter()
-    declared = _declared(str(controller_fmu))
-    skipped = [k for k in spec.controller
-               if k in IMPLEMENTATION_PARAMETERS and k not in declared]
+    try:
+        return run_in_child(_co_simulate, spec, plant_fmu, controller_fmu)
+    except FmuCrashed as crash:
+        which = "controller FMU" if is_project_fmu(plant_fmu) else \
+            "plant FMU" if is_project_fmu(controller_fmu) else "plant or controller FMU"
+        names = ["time"] + STATE + MEASURED + APPLIED + ["xe", "ze"] + CONTROL + DESIRED
+        return RunResult(spec=spec, signals={n: np.empty(0) for n in names},
+                         verdict=f"unstable: the {which} crashed: {crash.how}",
+                         wall_time=wallclock.perf_counter() - started,
+                         messages=[f"the {which} crashed ({crash.how}); the run has no "
+                                   "samples"],
+                         not_applied=not_applied(spec, controller_fmu))
+
+
+def not_applied(spec: RunSpec, controller_fmu) -> list[str]:
+    """The controller parameters of `spec` that the controller FMU does not declare."""
+    declared = _declared(controller_fmu)
+    return [k for k in spec.controller if k not in declared]
+
+
+def _co_simulate(spec: RunSpec, plant_fmu, controller_fmu) -> RunResult:
+    started = wallclock.perf_counter()
+    skipped = not_applied(spec, controller_fmu)
     controller_values = {k: v for k, v in spec.controller.items() if k not in skipped}
     plant = Fmu(plant_fmu, spec.plant, stop_time=spec.duration, instance_name="plant")
     try:
         controller = Fmu(controller_fmu, controller_values, stop_time=spec.duration,
                          instance_name="controller", initialize=False)
-    except Exception:
+    except BaseException:
         plant.free()
         raise
+    recorded = STATE + MEASURED + APPLIED + ["xe", "ze"]
     try:
+        h = spec.step
+        n = whole_steps(spec.duration, h)
+        if n is None:
+            raise ValueError(f"{spec.study}: step {h} s does not divide the duration "
+                             f"{spec.duration} s")
+        meas_vr = [plant.vr(name) for name in MEASURED]
+        record_vr = [plant.vr(name) for name in recorded]
+        ctrl_in_vr = [controller.vr(name) for name in STATE]
+        ctrl_out_vr = [controller.vr(name) for name in CONTROL + DESIRED]
+        plant_in_vr = [plant.vr(name) for name in CONTROL]
         # Initial values propagate before the controller leaves initialization mode, so its
         # own states (thrust and torque integrators) start consistent with the plant.
         controller.set(**dict(zip(STATE, plant.reals(MEASURED))))
         controller.exit_initialization()
-    except Exception:
+    except BaseException:
         plant.free()
         controller.free()
         raise
-    recorded = STATE + MEASURED + APPLIED + ["xe", "ze"]
     p_slave, c_slave = plant.slave, controller.slave
-    meas_vr = [plant.vr(n) for n in MEASURED]
-    record_vr = [plant.vr(n) for n in recorded]
-    ctrl_in_vr = [controller.vr(n) for n in STATE]
-    ctrl_out_vr = [controller.vr(n) for n in CONTROL + DESIRED]
-    plant_in_vr = [plant.vr(n) for n in CONTROL]
-    h = spec.step
-    n = int(round(spec.duration / h))
     rows = np.full((n + 1, 1 + len(recorded) + len(CONTROL) + len(DESIRED)), np.nan)
     verdict, last = "stable", n
     x1_i, z1_i, th1_i = STATE.index("x1"), STATE.index("z1"), STATE.index("theta1")
@@ -230,4 +275,5 @@ def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FM
     names = ["time"] + recorded + CONTROL + DESIRED
     signals = {name: rows[:, i].copy() for i, name in enumerate(names)}
     return RunResult(spec=spec, signals=signals, verdict=verdict,
-                     wall_time=wallclock.perf_counter() - started, messages=messages)
+                     wall_time=wallclock.perf_counter() - started, messages=messages,
+                     not_applied=skipped)

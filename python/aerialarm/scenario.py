@@ -11,18 +11,46 @@ from __future__ import annotations
 
 import copy
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+from .errors import UserError
+
+from . import scenario_dir
+
+#: The standard studies: the checkout's scenarios/, or the copy an installed package took.
+SCENARIO_DIR = scenario_dir()
 
 TRAJECTORIES = {"hold": 0, "grasp": 1, "oscillation": 2, "external": 3}
 CASES = {"R": False, "E": True}
 
 
-class ScenarioError(ValueError):
+class ScenarioError(UserError, ValueError):
     """A scenario file that cannot be run; the message names the offending key."""
+
+
+#: What a scenario name may be: it names the study's directory under the output directory,
+#: so it is one plain path component (no separator, no leading dot, nothing a shell or a
+#: file system treats specially), which can never point outside that directory.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_=+.-]*")
+
+
+def label_key(label: str) -> str:
+    """The file-system and task-key form of a variant label (spaces to underscores, every
+    other character but letters, digits, `_ = + -` dropped): `"k.m."` → `"km"`. Two labels
+    with the same key would overwrite each other's files, so a scenario must not have them.
+    """
+    return re.sub(r"[^A-Za-z0-9_=+-]", "", label.replace(" ", "_"))
+
+
+def whole_steps(duration: float, step: float) -> int | None:
+    """The number of communication steps in `duration`, or None when `step` does not divide
+    it (a run would otherwise stop early or overrun the FMUs' stop time)."""
+    n = round(duration / step)
+    return n if n >= 1 and math.isclose(n * step, duration, rel_tol=1e-9, abs_tol=0.0) \
+        else None
 
 
 def _number(path: str, value, *, positive=False, non_negative=False) -> float:
@@ -188,6 +216,9 @@ def parse(data: dict, source: Path | None = None) -> Scenario:
     step = _number("step", data.get("step", 1e-3), positive=True)
     if step > duration:
         raise ScenarioError(f"step: {step} s is longer than the duration {duration} s")
+    if whole_steps(duration, step) is None:
+        raise ScenarioError(f"step: {step} s does not divide the duration {duration} s into "
+                            "whole steps (a run would stop early or overrun its end)")
 
     limits_table = _table("limits", data.get("limits", {}))
     _only("limits", limits_table, {"enabled"})
@@ -249,9 +280,24 @@ def parse(data: dict, source: Path | None = None) -> Scenario:
     labels = [v.label for v in variants]
     if len(set(labels)) != len(labels):
         raise ScenarioError(f"variant: labels must be unique, got {labels}")
+    keys: dict[str, str] = {}
+    for i, label in enumerate(labels):
+        key = label_key(label)
+        if not key:
+            raise ScenarioError(f"variant[{i}].label: {label!r} has no letter or digit to name "
+                                "its files by")
+        if key in keys:
+            raise ScenarioError(f"variant[{i}].label: {label!r} and {keys[key]!r} both name "
+                                f"their files {key!r}: make the labels differ in letters or "
+                                "digits")
+        keys[key] = label
+    name = _string("name", data["name"])
+    if not NAME_PATTERN.fullmatch(name):
+        raise ScenarioError(f"name: {name!r} names the study's output directory: use letters, "
+                            "digits and _ = + . - only, starting with a letter or digit")
 
     return Scenario(
-        name=_string("name", data["name"]),
+        name=name,
         title=_string("title", data.get("title", data["name"])),
         figure=_string("figure", data.get("figure", "")) if "figure" in data else "",
         elastic=CASES[case], trajectory=TRAJECTORIES[trajectory], duration=duration, step=step,
@@ -308,3 +354,80 @@ def deviated(nominal: dict, dev: Deviations, elastic: bool) -> dict:
     if elastic:
         real["ke"] *= 1.0 + dev.ke
     return real
+
+
+def to_data(scenario: Scenario) -> dict:
+    """The TOML tables that `parse` would turn into `scenario`: the inverse of `parse`, so
+    that a Scenario built or changed in Python goes through exactly the checks of a file."""
+    if not isinstance(scenario, Scenario):
+        raise ScenarioError(f"expected a Scenario, a scenario name or a .toml path, got "
+                            f"{type(scenario).__name__}")
+    cases = {v: k for k, v in CASES.items()}
+    trajectories = {v: k for k, v in TRAJECTORIES.items()}
+    if not isinstance(scenario.elastic, bool):
+        raise ScenarioError(f"case: elastic = {scenario.elastic!r} must be True or False")
+    if isinstance(scenario.trajectory, bool) or scenario.trajectory not in trajectories:
+        raise ScenarioError(f"trajectory: {scenario.trajectory!r} must be one of "
+                            f"{sorted(trajectories)}")
+    dev = scenario.deviations
+    if not isinstance(dev, Deviations):
+        raise ScenarioError(f"deviations: expected a Deviations, got {dev!r}")
+    data = {"name": scenario.name, "title": scenario.title, "case": cases[scenario.elastic],
+            "trajectory": trajectories[scenario.trajectory], "duration": scenario.duration,
+            "step": scenario.step, "plant": scenario.plant, "controller": scenario.controller,
+            "limits": {"enabled": scenario.limits},
+            "deviations": {"masses": dev.masses, "inertias": dev.inertias,
+                           "d2": list(dev.d2), "dG": list(dev.dG), "ke": dev.ke},
+            "sensors": {"noise": scenario.noise, "sampling": scenario.sampling,
+                        "seed": scenario.seed},
+            "oscillation": {"identify_period": scenario.identify_period},
+            "metrics": {"split_time": scenario.split_time}}
+    if scenario.figure:
+        data["figure"] = scenario.figure
+    if scenario.grasp is not None:
+        data["grasp"] = scenario.grasp
+    variants = []
+    for i, v in enumerate(scenario.variants if isinstance(scenario.variants, list) else []):
+        if not isinstance(v, Variant):
+            raise ScenarioError(f"variant[{i}]: expected a Variant, got {v!r}")
+        raw = {"label": v.label, "plant": v.plant, "controller": v.controller}
+        if v.limits is not None:
+            raw["limits"] = v.limits
+        variants.append(raw)
+    data["variant"] = variants
+    return data
+
+
+def validate(scenario: Scenario) -> Scenario:
+    """Checks a Scenario object as `load` checks a file (ScenarioError naming the key) and
+    returns it: every entry point of the API calls this, since dataclasses can be changed
+    after they were loaded."""
+    try:
+        parse(to_data(scenario), source=scenario.source)
+    except ScenarioError as error:
+        raise ScenarioError(f"scenario {scenario.name!r}: {error}") from None
+    return scenario
+
+
+def resolve(scenario: Scenario | str | Path) -> Scenario:
+    """A scenario given as a Scenario, a name in scenarios/ or a .toml path, validated."""
+    if isinstance(scenario, Scenario):
+        return validate(scenario)
+    if not isinstance(scenario, (str, Path)):
+        raise ScenarioError(f"expected a Scenario, a scenario name or a .toml path, got "
+                            f"{type(scenario).__name__}")
+    return find(scenario)
+
+
+def distinct(scenarios: list[Scenario]) -> list[Scenario]:
+    """Refuses two scenarios of one name in one call: they would write the same directory
+    and the same section of the metrics, and the second would silently replace the first."""
+    seen: dict[str, Scenario] = {}
+    for s in scenarios:
+        if s.name in seen:
+            first = seen[s.name]
+            where = [str(x.source) if x.source else "(Python)" for x in (first, s)]
+            raise ScenarioError(f"name: {where[0]} and {where[1]} are both named {s.name!r}; "
+                                "one call can run only one study of a name")
+        seen[s.name] = s
+    return scenarios

@@ -16,22 +16,48 @@ import sys
 from pathlib import Path
 
 from .. import PLANT_FMU
+from ..errors import UserError
 from ..metrics import markdown_table
-from ..scenario import ScenarioError, all_scenarios, find
+from ..scenario import all_scenarios, distinct, resolve
 from .contract import check, report
 
 
 def run_studies(controller: Path, names: list[str], plant: Path = PLANT_FMU,
                 progress=None) -> dict[str, tuple[float, list[dict]]]:
-    """The metrics of every run of each named study with `controller` in the loop."""
+    """The metrics of every run of each named study with `controller` in the loop. Only
+    the contract is asked of the controller: a scenario's other controller settings are
+    applied when it declares them, and listed in each row's `not_applied` otherwise."""
     from ..runner import run_scenario
 
     out = {}
-    for name in names:
-        study = run_scenario(find(name), plant_fmu=plant, controller_fmu=controller,
+    for scenario in distinct([resolve(name) for name in names]):
+        study = run_scenario(scenario, plant_fmu=plant, controller_fmu=controller,
                              progress=progress)
         out[study.scenario.name] = (study.scenario.split_time, study.metrics)
     return out
+
+
+def refuse_nonconforming(controller: Path) -> int | None:
+    """For `run --controller`: the interface check's report and exit status 1 when the FMU
+    does not conform (nothing is run then), None when it does."""
+    findings, description = check(controller)
+    if any(f.level == "error" for f in findings):
+        print(report(controller, findings, description), file=sys.stderr)
+        print("\nerror: the controller does not implement the contract; nothing was run",
+              file=sys.stderr)
+        return 1
+    return None
+
+
+def notes(results: dict[str, tuple[float, list[dict]]], controller: Path) -> list[str]:
+    """One line per study naming the scenario settings this controller did not get."""
+    lines = []
+    for name, (_, rows) in results.items():
+        missing = sorted({n for r in rows for n in r.get("not_applied", "").split(", ") if n})
+        if missing:
+            lines.append(f"note: {name}: {controller.name} does not declare "
+                         f"{', '.join(missing)}; not applied (not part of the contract)")
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -66,12 +92,14 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         results = run_studies(args.controller, names, args.plant, progress)
-    except (ScenarioError, OSError, KeyError) as error:
+    except (UserError, OSError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     print()
     print(markdown_table({k: v[1] for k, v in results.items()},
                          {k: v[0] for k, v in results.items()}))
+    for line in notes(results, args.controller):
+        print(line)
     return 0
 
 
