@@ -307,19 +307,20 @@ def test_an_existing_cluster_gets_the_fmus_and_the_code(external_scheduler, scen
 
 def test_store_drops_a_partial_last_line_and_refuses_another_study(tmp_path):
     identity = {"scenario": "x", "base_seed": 1}
-    store = RunStore(tmp_path, identity)
     row = {"index": 0, "variant": "a", "verdict": "stable", "success": True, "x": 0.1}
-    assert store.append(row) and not store.append(row)
+    with RunStore(tmp_path, identity) as store:
+        assert store.append(row) and not store.append(row)
     with (tmp_path / "runs.csv").open("a") as f:
         f.write("1,a,unsta")  # killed mid-write
-    reopened = RunStore(tmp_path, identity)
-    assert reopened.done == {(0, "a")}
-    assert reopened.append({**row, "index": 1, "verdict": "unstable:\nat t = 1 s"})
+    with RunStore(tmp_path, identity) as reopened:
+        assert reopened.done == {(0, "a")}
+        assert reopened.append({**row, "index": 1, "verdict": "unstable:\nat t = 1 s"})
     rows = read_rows(tmp_path / "runs.csv")
     assert [r["index"] for r in rows] == [0, 1] and rows[1]["verdict"] == "unstable: at t = 1 s"
     with pytest.raises(StudyMismatch, match="base_seed"):
         RunStore(tmp_path, {**identity, "base_seed": 2})
-    assert RunStore(tmp_path, {**identity, "base_seed": 2}, fresh=True).done == set()
+    with RunStore(tmp_path, {**identity, "base_seed": 2}, fresh=True) as fresh:
+        assert fresh.done == set()
 
 
 def test_a_study_of_another_seed_is_not_mixed_in(scenario, tmp_path):

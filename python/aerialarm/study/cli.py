@@ -6,7 +6,8 @@
 
 `run` is the default command, so a scenario name may come first. Exit status: 0 when every
 run is stored, 1 when some runs failed (re-run to retry them), 2 for a bad scenario or an
-output directory holding another study, 130 when interrupted (re-run to resume).
+output directory holding another study or in use by another, a bad option or output path,
+130 when interrupted (re-run to resume).
 """
 
 from __future__ import annotations
@@ -16,10 +17,9 @@ import sys
 from pathlib import Path
 
 from .. import CONTROLLER_FMU, PLANT_FMU
-from ..scenario import ScenarioError
+from ..errors import UserError
 from .execution import DEFAULT_OUT, run_study
 from .report import compare, write_report
-from .store import StudyMismatch
 
 COMMANDS = ("run", "summary", "compare")
 
@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
                             controller_fmu=args.controller, scheduler=args.scheduler,
                             workers=args.workers, fresh=args.fresh, retries=args.retries,
                             upload_code=args.upload_code)
-    except (ScenarioError, StudyMismatch, FileNotFoundError, ValueError, RuntimeError) as error:
+    except (UserError, OSError, ValueError, RuntimeError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

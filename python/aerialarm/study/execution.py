@@ -25,8 +25,9 @@ from pathlib import Path
 from typing import Callable
 
 from .. import CONTROLLER_FMU, PLANT_FMU
-from ..scenario import Scenario, find
-from .draws import Bounds
+from ..scenario import Scenario, resolve
+from .draws import Bounds, draw
+from .identity import identity, scenario_digest  # noqa: F401 - part of this module's API
 from .progress import TextProgress
 from .staging import FmuRef, FmuStaging, code_archive, read_fmu, stage
 from .store import RunStore
@@ -55,22 +56,31 @@ class StudyOutcome:
         return len(self.executed) / self.compute_time if self.compute_time > 0 else 0.0
 
 
-def scenario_digest(scenario: Scenario) -> str:
-    """What the scenario makes the runs do, independent of its file's comments and of the
-    noise seed (which each run draws)."""
-    data = dataclasses.asdict(scenario)
-    data.pop("source", None)
-    data.pop("seed", None)
-    text = json.dumps(data, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()
+#: How long to try reaching a `--scheduler` before saying it cannot be reached.
+SCHEDULER_TIMEOUT = 10.0
 
 
-def identity(scenario: Scenario, base_seed: int, bounds: Bounds, plant: FmuRef,
-             controller: FmuRef) -> dict:
-    return {"format": 1, "scenario": scenario.name, "scenario_digest": scenario_digest(scenario),
-            "variants": variant_labels(scenario), "base_seed": base_seed,
-            "bounds": bounds.as_dict(), "plant_fmu": plant.digest,
-            "controller_fmu": controller.digest}
+def row_checker(base_seed: int, bounds: Bounds, labels: list[str]):
+    """check_row for the RunStore: a stored row must be one of this study's variants and
+    carry exactly the draw this study gives its index (so that rows of another seed or
+    other bounds are never counted, even where study.json was lost or edited)."""
+    cache = {}
+
+    def check(row: dict) -> str | None:
+        index, variant = row.get("index"), row.get("variant")
+        if variant not in labels:
+            return f"variant {variant!r} is not one of this study's {labels}"
+        if not isinstance(index, int) or index < 0:
+            return f"index {index!r} is not a run index"
+        if index not in cache:
+            cache[index] = draw(base_seed, index, bounds).columns()
+        for column, value in cache[index].items():
+            if row.get(column) != value:
+                return (f"run {index} has {column} = {row.get(column)!r}, but this study's draw "
+                        f"{index} has {value!r}")
+        return None
+
+    return check
 
 
 def run_on_worker(task: RunTask, plant: FmuRef, controller: FmuRef) -> dict:
@@ -103,17 +113,39 @@ def run_study(scenario: Scenario | str | Path, n: int, *, seed: int = 1,
     stored (an exception from it, e.g. KeyboardInterrupt, stops the study; what is stored
     stays). Results go to `out`/<scenario>/. With `upload_code` the aerialarm package is
     sent to the workers too, for a cluster whose workers have only its requirements."""
-    if not isinstance(scenario, Scenario):
-        scenario = find(scenario)
-    if n < 0:
-        raise ValueError(f"number of runs {n} must not be negative")
+    scenario = resolve(scenario)
+    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+        raise ValueError(f"number of runs {n!r} must be a whole number, not negative")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
+                                or workers < 0):
+        raise ValueError(f"workers = {workers!r}: give 0 (serial, in this process) or a "
+                         "positive number of worker processes")
+    if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
+        raise ValueError(f"retries = {retries!r} must be a whole number, not negative")
     bounds = bounds or Bounds.from_deviations(scenario.deviations)
+    labels = variants or variant_labels(scenario)
+    unknown = sorted(set(labels) - set(variant_labels(scenario)))
+    if unknown:
+        raise ValueError(f"{scenario.name} has no variant {unknown} "
+                         f"(variants: {variant_labels(scenario)})")
     plant_ref, plant_bytes = read_fmu(plant_fmu)
     controller_ref, controller_bytes = read_fmu(controller_fmu)
     directory = Path(out) / scenario.name
-    store = RunStore(directory, identity(scenario, seed, bounds, plant_ref, controller_ref),
-                     fresh=fresh)
-    labels = variants or variant_labels(scenario)
+    store = RunStore(directory, identity(scenario, seed, bounds, plant_ref, controller_ref,
+                                         variant_labels(scenario)),
+                     fresh=fresh, check_row=row_checker(seed, bounds, variant_labels(scenario)))
+    try:
+        return _run(scenario, n, seed, bounds, labels, store, directory, plant_ref,
+                    plant_bytes, controller_ref, controller_bytes, plant_fmu, client,
+                    scheduler, workers, progress, retries, on_result, write_report,
+                    upload_code)
+    finally:
+        store.close()
+
+
+def _run(scenario, n, seed, bounds, labels, store, directory, plant_ref, plant_bytes,
+         controller_ref, controller_bytes, plant_fmu, client, scheduler, workers, progress,
+         retries, on_result, write_report, upload_code) -> StudyOutcome:
     wanted = [i for i in range(n) if any((i, v) not in store.done for v in labels)]
     tasks = [t for t in build_tasks(scenario, wanted, seed, bounds, variants=labels,
                                     plant_fmu=plant_fmu) if t.key not in store.done]
@@ -196,7 +228,14 @@ class _client:
 
         if self.scheduler is None:
             self.cluster = local_cluster(self.workers)
-        self.client = Client(self.scheduler or self.cluster)
+            self.client = Client(self.cluster)
+            return self.client
+        try:
+            self.client = Client(self.scheduler, timeout=SCHEDULER_TIMEOUT)
+        except (OSError, TimeoutError, ValueError) as error:
+            raise RuntimeError(f"cannot reach the Dask scheduler at {self.scheduler!r} "
+                               f"within {SCHEDULER_TIMEOUT:g} s ({type(error).__name__}: "
+                               f"{error})") from None
         return self.client
 
     def __exit__(self, *exc):

@@ -15,7 +15,6 @@ from __future__ import annotations
 import copy
 import functools
 import math
-import re
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -25,7 +24,7 @@ from .. import PLANT_FMU
 from ..master import RunSpec, co_simulate, model_parameters, run_specs, table_one
 from ..metrics import run_metrics
 from ..runner import identify_period, plant_limits
-from ..scenario import Scenario
+from ..scenario import Scenario, label_key, resolve
 from .draws import Bounds, Draw, apply_draw, draw
 
 
@@ -49,8 +48,9 @@ class RunTask:
 
     @property
     def dask_key(self) -> str:
-        variant = re.sub(r"[^A-Za-z0-9_.=-]+", "_", self.variant)
-        return f"aerialarm-study-{self.study}-{self.index}-{variant}"
+        """Unique per (index, variant): scenario validation refuses labels whose keys
+        collide, which would make Dask treat two runs as one."""
+        return f"aerialarm-study-{self.study}-{self.index}-{label_key(self.variant)}"
 
 
 def _wants_identified(scenario: Scenario, variant) -> bool:
@@ -64,6 +64,7 @@ def variant_labels(scenario: Scenario) -> list[str]:
 def build_tasks(scenario: Scenario, indices, base_seed: int, bounds: Bounds | None = None, *,
                 variants: list[str] | None = None, plant_fmu=PLANT_FMU) -> list[RunTask]:
     """The tasks of runs `indices` (every variant of the scenario, or those named)."""
+    scenario = resolve(scenario)
     bounds = bounds or Bounds.from_deviations(scenario.deviations)
     labels = variants or variant_labels(scenario)
     unknown = set(labels) - set(variant_labels(scenario))
@@ -131,4 +132,7 @@ def run_task(task: RunTask, plant_fmu: Path | str, controller_fmu: Path | str) -
     row.update(success=result.stable and within, within_limits=within,
                limits_enforced=bool(task.limits["enabled"]))
     row.update(run_metrics(result, task.split_time, task.limits))
+    # The scenario's controller settings this controller does not declare (not part of the
+    # contract), so that a study of a foreign controller says what it did not apply.
+    row["not_applied"] = ", ".join(result.not_applied)
     return row
