@@ -139,8 +139,10 @@ class Fmu:
         except Exception as error:  # FMPy raises plain Exceptions, e.g. a NULL instance
             reason = error
         logged = "; ".join(m for _, _, m in self.messages[before:] if m)
-        raise FmuError(f"{self.description.modelName}: {what} failed ({reason})"
-                       + (f": {logged}" if logged else " and the FMU logged no reason"))
+        if logged:
+            raise FmuError(f"{self.description.modelName}: {what} failed: {logged}")
+        raise FmuError(f"{self.description.modelName}: {what} failed ({reason}); the FMU "
+                       "logged no reason")
 
     def _unload(self) -> None:
         try:

@@ -11,6 +11,7 @@ never runs the parent's exit handlers (which remove the unpacked FMUs).
 
 from __future__ import annotations
 
+import faulthandler
 import os
 import pickle
 import signal
@@ -44,6 +45,9 @@ def run_in_child(function, *args):
     pid = os.fork()
     if pid == 0:  # the child
         os.close(read_end)
+        # A crash is reported by the parent as a verdict; a Python traceback dump of the
+        # child (pytest, -X faulthandler) would only repeat it as noise.
+        faulthandler.disable()
         try:
             try:
                 payload = pickle.dumps((True, function(*args)))

@@ -28,7 +28,7 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from . import CONTROLLER_FMU, PLANT_FMU
-from .fmu import Fmu, describe
+from .fmu import Fmu, describe, unpacked
 from .isolation import FmuCrashed, run_in_child
 from .scenario import Scenario, Variant, deviated, label_key, whole_steps
 
@@ -184,6 +184,10 @@ def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FM
     if not isolate:
         return _co_simulate(spec, plant_fmu, controller_fmu)
     started = wallclock.perf_counter()
+    # Unpacked here, not in the child: the copy is then this process's, cached for the
+    # next run and removed at its exit (a child leaves without running exit handlers).
+    unpacked(plant_fmu)
+    unpacked(controller_fmu)
     try:
         return run_in_child(_co_simulate, spec, plant_fmu, controller_fmu)
     except FmuCrashed as crash:
