@@ -1,4 +1,4 @@
-//! The equations of motion of `shared/design/model.md`, written once, generic over [`Scalar`].
+//! The equations of motion of `docs/model.md`, written once, generic over [`Scalar`].
 //!
 //! Generalized coordinates are always five, `q = [x1, z1, θ1, θ12, θ1m]`: in Case-R the motor
 //! is rigidly geared to the link, so θ1m is θ12 and its acceleration is θ̈12. Inputs are

@@ -4,7 +4,7 @@
 //! Everything here is plain Rust with no FFI, so that it can be tested and reused on its own;
 //! the FMUs in `fmu_plant` and `fmu_controller` are thin adaptors over this crate. The
 //! conventions (z down, R(θ) = [[cos, sin], [−sin, cos]], absolute link and motor angles) are
-//! those of `shared/design/model.md` and are restated in each module that depends on them.
+//! those of `docs/model.md` and are restated in each module that depends on them.
 
 pub mod control;
 pub mod dynamics;

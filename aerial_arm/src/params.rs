@@ -1,7 +1,7 @@
 //! The physical parameters of the PVTOL + arm, their Table I defaults, and the grasp update.
 //!
 //! Table I of the report is garbled by its text extraction; the readings used here, and why,
-//! are in `shared/design/model.md` ("Reading the garbled Table I").
+//! are in `docs/model.md` ("Reading Table I").
 
 use serde::{Deserialize, Serialize};
 

@@ -1,6 +1,6 @@
 //! AerialArmHoverController: a near-hovering linear controller for the PVTOL with a rigid- or
 //! elastic-joint arm, as an FMI 2.0 Co-Simulation FMU with exactly the controller interface
-//! of AerialArmController (`shared/design/interface.md`), so either can drive the plant.
+//! of AerialArmController (`docs/interface.md`), so either can drive the plant.
 //!
 //! The math: [`linearize`] (the plant's equations about hover, exactly, by dual numbers),
 //! [`riccati`] (the algebraic Riccati equation), [`lqr`] (Bryson-weighted gains),

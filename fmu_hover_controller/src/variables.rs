@@ -1,5 +1,5 @@
 //! AerialArmHoverController's interface: the controller contract of
-//! `shared/design/interface.md` (the same inputs, outputs and shared parameters as
+//! `docs/interface.md` (the same inputs, outputs and shared parameters as
 //! AerialArmController, with the same names, units and defaults), plus its own LQR weights.
 
 pub mod vr;

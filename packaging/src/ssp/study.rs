@@ -1,4 +1,4 @@
-//! The closed loop the archives describe: the wiring of `shared/design/interface.md` and the
+//! The closed loop the archives describe: the wiring of `docs/interface.md` and the
 //! parameters of the default study.
 //!
 //! The default study is the report's aerial grasp with the rigid joint (Fig. 3, the

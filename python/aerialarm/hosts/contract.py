@@ -1,4 +1,4 @@
-"""The controller contract of `shared/design/interface.md`, as data, and the check of an FMU
+"""The controller contract of `docs/interface.md`, as data, and the check of an FMU
 against it.
 
 A replacement controller must declare these variables with these causalities and types to be
