@@ -8,11 +8,14 @@ with one design that is stable for every draw and one that diverges for every dr
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import os
 import signal
+import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -373,3 +376,123 @@ def test_commands_run_summary_compare(tmp_path, capsys):
     assert cli.main([str(SHORT), "-n", "1", "--seed", "9", "--workers", "0",
                      "--out", str(out)]) == 2
     assert "another study" in capsys.readouterr().err
+
+
+# ------------------------------------------------------- one writer, one identity, sound rows
+
+
+def test_a_second_writer_is_refused_while_the_first_holds_the_study(scenario, tmp_path,
+                                                                    capsys):
+    directory = tmp_path / "study_short"
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time; sys.path.insert(0, sys.argv[1]); "
+         "from aerialarm.study.store import RunStore; s = RunStore(sys.argv[2], {}); "
+         "print('locked', flush=True); time.sleep(60)",
+         str(Path(__file__).parents[1] / "python"), str(directory)],
+        stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        assert cli.main([str(SHORT), "-n", "1", "--workers", "0", "--out", str(tmp_path)]) == 2
+        err = capsys.readouterr().err
+        assert f"is being written by another study (process {holder.pid})" in err
+        assert not (directory / "runs.csv").exists()
+    finally:
+        holder.kill()
+        holder.wait()
+    # The lock goes with its holder, even one killed (--fresh: the holder's study.json is
+    # not this study's).
+    assert cli.main([str(SHORT), "-n", "1", "--workers", "0", "--fresh",
+                     "--out", str(tmp_path)]) == 0
+    with RunStore(tmp_path / "x", {}):
+        with pytest.raises(StudyMismatch, match="being written by another study"):
+            RunStore(tmp_path / "x", {})
+
+
+@pytest.fixture
+def stored(scenario, plant_fmu, controller_fmu, tmp_path):
+    """A finished 2-draw study in tmp_path (serial), and its runs.csv."""
+    run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False,
+              write_report=False)
+    return tmp_path / "study_short" / "runs.csv"
+
+
+def test_resume_checks_the_identity_even_without_study_json(scenario, stored, tmp_path,
+                                                            monkeypatch):
+    manifest = stored.with_name("study.json")
+    recorded = json.loads(manifest.read_text())
+    assert {"scenario_digest", "base_seed", "plant_fmu", "controller_fmu", "code"} <= set(
+        recorded)
+    # Another seed, after study.json was removed: refused, not mixed in.
+    manifest.unlink()
+    with pytest.raises(StudyMismatch, match="study.json is missing"):
+        run_study(scenario, 2, seed=2, out=tmp_path, workers=0, progress=False)
+    # study.json edited to claim the other seed: the rows' draws give them away.
+    manifest.write_text(json.dumps({**recorded, "base_seed": 2}))
+    with pytest.raises(StudyMismatch, match=r"runs.csv:2: run 0 has noise_seed"):
+        run_study(scenario, 2, seed=2, out=tmp_path, workers=0, progress=False)
+    manifest.write_text(json.dumps(recorded))
+    # Other code or another controller FMU: another study.
+    from aerialarm.study import identity as identity_module
+    monkeypatch.setattr(identity_module, "code_digest", lambda: "0" * 64)
+    with pytest.raises(StudyMismatch, match="differs in code"):
+        run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False)
+    monkeypatch.undo()
+    from aerialarm.hosts import HOVER_CONTROLLER_FMU
+    with pytest.raises(StudyMismatch, match="differs in controller_fmu"):
+        run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False,
+                  controller_fmu=HOVER_CONTROLLER_FMU)
+    assert run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False).skipped == 4
+
+
+def test_duplicate_and_foreign_rows_are_refused_with_file_and_line(scenario, stored,
+                                                                   tmp_path):
+    lines = stored.read_text().splitlines(keepends=True)
+    assert len(lines) == 5
+    stored.write_text("".join(lines + [lines[2]]))
+    with pytest.raises(StudyMismatch, match=r"runs.csv:6: run 0 of 'fast poles' is stored "
+                                            r"twice \(also line 3\)"):
+        run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False)
+    stored.write_text("".join(lines + [lines[0]]))  # a second writer's header
+    with pytest.raises(StudyMismatch, match=r"runs.csv:6: not a row of this study"):
+        run_study(scenario, 2, seed=1, out=tmp_path, workers=0, progress=False)
+    with pytest.raises(StudyMismatch, match=r"runs.csv:6"):
+        read_rows(stored)  # the summary command reads through the same checks
+    stored.write_text("".join(lines))
+    assert len(run_study(scenario, 2, seed=1, out=tmp_path, workers=0,
+                         progress=False).rows) == 4
+
+
+def test_bad_options_and_paths_are_refused_before_any_run(tmp_path, capsys):
+    def refused(*args) -> str:
+        started = time.monotonic()
+        assert cli.main([str(SHORT), "-n", "1", *args]) == 2
+        assert time.monotonic() - started < 20
+        return capsys.readouterr().err
+    assert "workers = -1" in refused("--workers", "-1", "--out", str(tmp_path))
+    assert "retries = -1" in refused("--retries", "-1", "--out", str(tmp_path))
+    with socket.socket() as s:  # a port that nobody listens on
+        s.bind(("127.0.0.1", 0))
+        dead = f"tcp://127.0.0.1:{s.getsockname()[1]}"
+    assert "cannot reach the Dask scheduler" in refused("--scheduler", dead, "--out",
+                                                        str(tmp_path))
+    file = tmp_path / "file"
+    file.write_text("")
+    assert "cannot be written" in refused("--workers", "0", "--out", str(file))
+    assert not list(tmp_path.glob("**/runs.csv"))
+
+
+def test_a_contract_only_controller_runs_a_study(scenario, plant_fmu, tmp_path):
+    import c_fmu
+
+    pd = c_fmu.build(tmp_path)
+    crash = c_fmu.build(tmp_path, "Crash", crash_after=3)
+    rows = run_study(scenario, 1, seed=1, out=tmp_path / "pd", workers=0, progress=False,
+                     controller_fmu=pd).rows
+    assert len(rows) == 2 and all("lc_pole_x1" in r["not_applied"] for r in rows)
+    assert read_rows(tmp_path / "pd" / "study_short" / "runs.csv")[0]["not_applied"] \
+        == rows[0]["not_applied"]
+    crashed = run_study(scenario, 1, seed=1, out=tmp_path / "crash", workers=0,
+                        progress=False, controller_fmu=crash)
+    assert not crashed.failed
+    assert all(r["verdict"] == "unstable: the controller FMU crashed: signal 11 (SIGSEGV)"
+               for r in crashed.rows)
