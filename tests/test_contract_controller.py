@@ -18,8 +18,8 @@ import pytest
 import c_fmu
 from conftest import ROOT, _ensure_built
 from aerialarm import CONTROLLER_FMU, PLANT_FMU
-from aerialarm.fmu import FmuError, unpacked
-from aerialarm.master import RunSpec, co_simulate
+from aerialarm.fmu import FmuError, describe, unpacked
+from aerialarm.master import RunSpec, co_simulate, run_specs, table_one
 from aerialarm.runner import run_all, run_scenario
 from aerialarm.scenario import all_scenarios, find
 
@@ -59,10 +59,21 @@ def test_byoc_runs_every_study_on_a_contract_only_controller(pd):
         actual = [line for line in out.split(f"## {scenario.name} ")[1].split("##")[0]
                   .splitlines() if line.startswith("| actual")]
         assert len(actual) == len(scenario.variants), scenario.name
-    # What the studies set beyond the contract is named, study by study, not imposed.
-    notes = [line for line in out.splitlines() if line.startswith("note:")]
-    assert any("grasp_case_r" in n and "grasp_x_travel" in n for n in notes), notes
-    assert any("oscillation_case_e" in n and "osc_amplitude" in n for n in notes), notes
+    # What the studies set beyond what this controller declares is named, study by study,
+    # not imposed (the scenario files are being tuned: read what they set).
+    declared = {v.name for v in describe(pd).modelVariables}
+    notes = {line.split(":")[1].strip(): line for line in out.splitlines()
+             if line.startswith("note:")}
+    expected = {}
+    for scenario in all_scenarios():
+        specs = run_specs(scenario, table_one(), osc_period=0.25)
+        missing = sorted({k for spec in specs for k in spec.controller} - declared)
+        if missing:
+            expected[scenario.name] = missing
+    assert expected, "no standard study sets anything beyond this controller's contract"
+    assert set(notes) == set(expected), notes
+    for name, missing in expected.items():
+        assert f"does not declare {', '.join(missing)}; not applied" in notes[name]
 
 
 def test_metrics_note_the_parameters_not_applied(pd, tmp_path):
