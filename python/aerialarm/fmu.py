@@ -31,8 +31,19 @@ from fmpy.logging import addLoggerProxy
 from .errors import UserError
 
 
-class FmuError(UserError, RuntimeError):
-    """An FMI call that failed, with the FMU's own log messages of that call."""
+class FmuError(UserError, FMICallException, RuntimeError):
+    """An FMI call that failed, with the FMU's own log messages of that call. Still an
+    FMPy FMICallException (with its `status`), for callers that catch those."""
+
+    def __init__(self, message: str, status: int | None = None):
+        Exception.__init__(self, message)
+        self.message, self.status = message, status
+
+    def __str__(self) -> str:
+        return self.message
+
+    def __reduce__(self):  # crosses the pipe from an isolated run intact
+        return (type(self), (self.message, self.status))
 
 
 #: {sha256 of the archive: (model description, unpacked directory)}, for this process.
@@ -135,14 +146,14 @@ class Fmu:
         try:
             return call()
         except FMICallException as error:
-            reason = error
+            reason, status = error, getattr(error, "status", None)
         except Exception as error:  # FMPy raises plain Exceptions, e.g. a NULL instance
-            reason = error
+            reason, status = error, None
         logged = "; ".join(m for _, _, m in self.messages[before:] if m)
         if logged:
-            raise FmuError(f"{self.description.modelName}: {what} failed: {logged}")
+            raise FmuError(f"{self.description.modelName}: {what} failed: {logged}", status)
         raise FmuError(f"{self.description.modelName}: {what} failed ({reason}); the FMU "
-                       "logged no reason")
+                       "logged no reason", status)
 
     def _unload(self) -> None:
         try:
@@ -195,16 +206,22 @@ class Fmu:
                                f"type {kind}")
 
     def reals(self, names: Iterable[str]) -> np.ndarray:
-        return np.array(self.slave.getReal([self.vr(n) for n in names]))
+        vrs = [self.vr(n) for n in names]
+        return np.array(self._call("fmi2GetReal", lambda: self.slave.getReal(vrs)))
 
     def real(self, name: str) -> float:
-        return float(self.slave.getReal([self.vr(name)])[0])
+        vr = [self.vr(name)]
+        return float(self._call(f"fmi2GetReal({name})", lambda: self.slave.getReal(vr))[0])
 
     def boolean(self, name: str) -> bool:
-        return bool(self.slave.getBoolean([self.vr(name)])[0])
+        vr = [self.vr(name)]
+        return bool(self._call(f"fmi2GetBoolean({name})",
+                               lambda: self.slave.getBoolean(vr))[0])
 
     def step(self, h: float) -> None:
-        self.slave.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self._call(f"fmi2DoStep(t = {self.time:g} s, h = {h:g} s)",
+                   lambda: self.slave.doStep(currentCommunicationPoint=self.time,
+                                             communicationStepSize=h))
         self.time += h
 
     def free(self) -> None:
