@@ -481,7 +481,7 @@ def test_bad_options_and_paths_are_refused_before_any_run(tmp_path, capsys):
     assert not list(tmp_path.glob("**/runs.csv"))
 
 
-def test_a_contract_only_controller_runs_a_study(scenario, plant_fmu, tmp_path):
+def test_a_contract_only_controller_runs_a_study(scenario, plant_fmu, client, tmp_path):
     import c_fmu
 
     pd = c_fmu.build(tmp_path)
@@ -496,3 +496,10 @@ def test_a_contract_only_controller_runs_a_study(scenario, plant_fmu, tmp_path):
     assert not crashed.failed
     assert all(r["verdict"] == "unstable: the controller FMU crashed: signal 11 (SIGSEGV)"
                for r in crashed.rows)
+    # On Dask too: the crash is the run's verdict, and the worker lives on.
+    pids = set(client.run(os.getpid).values())
+    on_dask = run_study(scenario, 2, seed=1, out=tmp_path / "dask", client=client,
+                        progress=False, controller_fmu=crash)
+    assert not on_dask.failed and len(on_dask.rows) == 4
+    assert all("the controller FMU crashed: signal 11" in r["verdict"] for r in on_dask.rows)
+    assert set(client.run(os.getpid).values()) == pids
