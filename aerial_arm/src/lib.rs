@@ -10,6 +10,7 @@ pub mod control;
 pub mod dynamics;
 pub mod params;
 pub mod plant;
+pub mod plant3d;
 pub mod scalar;
 
 pub use params::Params;

@@ -6,8 +6,8 @@
 
 mod config;
 mod rk4;
-mod sensors;
-mod simulator;
+pub(crate) mod sensors;
+pub(crate) mod simulator;
 
 pub use config::{
     DEFAULT_MAX_STEP, Grasp, Limits, MAX_MAX_STEP, MAX_SENSOR_RATE, MIN_MAX_STEP,

@@ -93,34 +93,14 @@ impl Plant {
     /// limits). On a non-finite state the step stops, keeps the last finite state and
     /// reports the time; the plant never exposes NaN.
     pub fn step(&mut self, t: f64, h: f64, u: [f64; 3]) -> Result<(), String> {
-        if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return Err(format!("invalid step from t = {t} by h = {h}"));
-        }
-        if let Some(bad) = u.iter().find(|v| !v.is_finite()) {
-            return Err(format!("non-finite input {bad} at t = {t}"));
-        }
-        let substeps = h / self.config.max_step;
-        if substeps > MAX_SUBSTEPS_PER_STEP {
-            return Err(format!(
-                "a communication step of h = {h} s needs {substeps:.3e} integration steps of \
-                 {} s; at most {MAX_SUBSTEPS_PER_STEP:e} are allowed per call (use shorter \
-                 communication steps)",
-                self.config.max_step
-            ));
-        }
+        check_step(t, h, &u, self.config.max_step)?;
         let u = self.config.limits.apply(u);
         self.applied = u;
         let t_end = t + h;
         let mut now = t;
         self.time = t;
         while now < t_end - SNAP {
-            let mut next = self.next_grid_point(now).min(self.next_event());
-            if next >= t_end - SNAP {
-                next = t_end;
-            } else if next <= now {
-                // Only where |t| is so large that its rounding exceeds SNAP: make progress.
-                next = (now + self.config.max_step).min(t_end);
-            }
+            let next = next_stop(now, t_end, self.config.max_step, self.next_event());
             self.advance(now, next, &u)?;
             now = next;
             self.fire_events(now);
@@ -195,13 +175,6 @@ impl Plant {
         }
     }
 
-    /// The first integrator grid point after `now` (ignoring any closer than [`SNAP`]).
-    #[inline]
-    fn next_grid_point(&self, now: f64) -> f64 {
-        let dt = self.config.max_step;
-        (((now + SNAP) / dt).floor() + 1.0) * dt
-    }
-
     /// The earliest pending event instant, or +∞.
     #[inline]
     fn next_event(&self) -> f64 {
@@ -260,6 +233,44 @@ impl Plant {
         if matches!(self.grasp, GraspPhase::Impact { .. }) && g.t_g + g.t_i <= t + SNAP {
             self.grasp = GraspPhase::Done;
         }
+    }
+}
+
+/// The arguments of a communication step are usable: finite, a positive step, and not more
+/// than [`MAX_SUBSTEPS_PER_STEP`] integration steps of `max_step` (shared by the 3D plant).
+pub(crate) fn check_step(t: f64, h: f64, u: &[f64], max_step: f64) -> Result<(), String> {
+    if !(t.is_finite() && h.is_finite() && h > 0.0) {
+        return Err(format!("invalid step from t = {t} by h = {h}"));
+    }
+    if let Some(bad) = u.iter().find(|v| !v.is_finite()) {
+        return Err(format!("non-finite input {bad} at t = {t}"));
+    }
+    let substeps = h / max_step;
+    if substeps > MAX_SUBSTEPS_PER_STEP {
+        return Err(format!(
+            "a communication step of h = {h} s needs {substeps:.3e} integration steps of \
+             {max_step} s; at most {MAX_SUBSTEPS_PER_STEP:e} are allowed per call (use shorter \
+             communication steps)"
+        ));
+    }
+    Ok(())
+}
+
+/// The end of the integration substep that starts at `now` in a communication step ending
+/// at `t_end`: the first point of the fixed grid k · `max_step` after `now` (ignoring any
+/// closer than [`SNAP`]), or the next event, or `t_end`, whichever comes first. The step
+/// policy of both plants, planar and 3D, so that they take the very same substeps.
+#[inline]
+pub(crate) fn next_stop(now: f64, t_end: f64, max_step: f64, next_event: f64) -> f64 {
+    let grid = (((now + SNAP) / max_step).floor() + 1.0) * max_step;
+    let next = grid.min(next_event);
+    if next >= t_end - SNAP {
+        t_end
+    } else if next <= now {
+        // Only where |t| is so large that its rounding exceeds SNAP: make progress.
+        (now + max_step).min(t_end)
+    } else {
+        next
     }
 }
 
