@@ -5,6 +5,7 @@ mod archive;
 mod cargo;
 mod describe;
 mod fmus;
+mod native_master;
 mod ssp;
 
 #[cfg(test)]
@@ -53,6 +54,8 @@ fn run() -> Result<(), String> {
         None => cargo::target_directory(&workspace)?.join("fmu"),
     };
     let built = cargo::build_release(&workspace, FMUS)?;
+    let extension = native_master::build(&workspace)?;
+    println!("built the native master {}", extension.display());
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     // Everything is generated and checked before anything is written, so a failure in one
     // FMU leaves no mix of new and stale archives.
