@@ -28,6 +28,9 @@ def _take_fmu_dir(argv: list[str]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     argv = _take_fmu_dir(sys.argv[1:] if argv is None else list(argv))
+    from .native import take_backend_option
+
+    argv = take_backend_option(argv)
     from . import CONTROLLER_FMU, PLANT_FMU, MissingFmus, require_fmus
     from .scenario import ScenarioError, all_scenarios, load
 
@@ -36,7 +39,11 @@ def main(argv: list[str] | None = None) -> int:
                                                  "AerialArm FMUs.",
                                      epilog="--fmu-dir DIR (anywhere on the line, or the "
                                             "environment variable AERIALARM_FMU_DIR): read the "
-                                            "FMUs from DIR instead of the build's target/fmu.")
+                                            "FMUs from DIR instead of the build's target/fmu. "
+                                            "--backend native|fmpy (anywhere, or "
+                                            "AERIALARM_BACKEND): the master that runs the "
+                                            "closed loops of run, study and byoc (default "
+                                            "native: compiled; fmpy: the reference).")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run studies (all when none is named)")
     run.add_argument("names", nargs="*", help="scenario names or .toml paths")

@@ -27,7 +27,7 @@ import numpy as np
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from . import CONTROLLER_FMU, PLANT_FMU
+from . import CONTROLLER_FMU, PLANT_FMU, native
 from .fmu import Fmu, describe, unpacked
 from .isolation import FmuCrashed, run_in_child
 from .scenario import Scenario, Variant, deviated, label_key, whole_steps
@@ -173,23 +173,31 @@ def _spec(scenario: Scenario, variant: Variant, kind: str, nominal: dict,
 
 
 def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FMU, *,
-                isolate: bool | None = None) -> RunResult:
+                isolate: bool | None = None, backend: str | None = None) -> RunResult:
     """Runs one closed loop with the master algorithm of this module's docstring.
 
     `isolate` (default: when either FMU is not one of this project's) runs it in a child
     process: an FMU that crashes gives the verdict "unstable: the controller FMU crashed:
-    signal 11 (SIGSEGV)" and no samples, instead of taking the caller down."""
+    signal 11 (SIGSEGV)" and no samples, instead of taking the caller down.
+
+    `backend`: "native" (the compiled master, native.py: the same algorithm, signals and
+    verdicts) or "fmpy" (this module's loop, the reference); default AERIALARM_BACKEND,
+    else native."""
+    backend = native.resolve_backend(backend)
+    loop = native.co_simulate if backend == "native" else _co_simulate
     if isolate is None:
         isolate = not (is_project_fmu(plant_fmu) and is_project_fmu(controller_fmu))
     if not isolate:
-        return _co_simulate(spec, plant_fmu, controller_fmu)
+        return loop(spec, plant_fmu, controller_fmu)
     started = wallclock.perf_counter()
     # Unpacked here, not in the child: the copy is then this process's, cached for the
     # next run and removed at its exit (a child leaves without running exit handlers).
     unpacked(plant_fmu)
     unpacked(controller_fmu)
+    if backend == "native":
+        native.prepare(plant_fmu, controller_fmu)
     try:
-        return run_in_child(_co_simulate, spec, plant_fmu, controller_fmu)
+        return run_in_child(loop, spec, plant_fmu, controller_fmu)
     except FmuCrashed as crash:
         which = "controller FMU" if is_project_fmu(plant_fmu) else \
             "plant FMU" if is_project_fmu(controller_fmu) else "plant or controller FMU"
