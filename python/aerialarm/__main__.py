@@ -32,6 +32,7 @@ def main(argv: list[str] | None = None) -> int:
 
     argv = take_backend_option(argv)
     from . import CONTROLLER_FMU, PLANT_FMU, MissingFmus, require_fmus
+    from .errors import UserError
     from .scenario import ScenarioError, all_scenarios, load
 
     parser = argparse.ArgumentParser(prog="aerialarm",
@@ -76,16 +77,25 @@ def main(argv: list[str] | None = None) -> int:
             for s in all_scenarios():
                 print(f"{s.name:24s} {s.title}")
         elif args.command == "check":
+            from .scenario import distinct
+
+            loaded = []
             for f in args.files:
-                load(f)
+                loaded.append(load(f))
                 print(f"{f}: ok")
+            distinct(loaded)  # two files of one name would overwrite each other's results
         else:
             from .runner import run_all
 
             require_fmus(args.plant, args.controller)
+            from .hosts.byoc import refuse_nonconforming
+
+            refused = refuse_nonconforming(args.controller)  # the interface check of byoc
+            if refused is not None:
+                return refused
             names = args.names or [s.name for s in all_scenarios()]
             run_all(names, args.out, plant_fmu=args.plant, controller_fmu=args.controller)
-    except (ScenarioError, MissingFmus) as error:
+    except (ScenarioError, MissingFmus, UserError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     return 0
