@@ -30,6 +30,11 @@ pub const FMUS: &[Fmu] = &[
         describe_bin: "aerial_arm_hover_controller_describe",
         model_identifier: "AerialArmHoverController",
     },
+    Fmu {
+        package: "fmu_plant3d",
+        describe_bin: "aerial_arm_3d_plant_describe",
+        model_identifier: "AerialArm3DPlant",
+    },
 ];
 
 impl Fmu {

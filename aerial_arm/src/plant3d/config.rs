@@ -5,7 +5,21 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::plant::PlantConfig;
+use crate::plant::{Limits, PlantConfig};
+
+/// Applied [u_t, u_r, τ, u_roll, u_yaw]: Table I's box on the first three (the planar
+/// plant's own clamp), the symmetric bounds on the others, all switched by the same
+/// `limits.enabled`.
+#[inline]
+pub fn apply_limits(limits: &Limits, out: &OutOfPlaneLimits, u: [f64; 5]) -> [f64; 5] {
+    if !limits.enabled {
+        return u;
+    }
+    let [u_t, u_r, tau] = limits.apply([u[0], u[1], u[2]]);
+    let roll = u[3].clamp(-out.u_roll_max, out.u_roll_max);
+    let yaw = u[4].clamp(-out.u_yaw_max, out.u_yaw_max);
+    [u_t, u_r, tau, roll, yaw]
+}
 
 /// Inertias the planar model does not have. Table I's J1 is the pitch inertia (about body
 /// y, Plane-A) and J2 the link's inertia about the joint axis; these are the others.
@@ -110,18 +124,10 @@ impl Plant3Config {
         Self::from_planar(PlantConfig::nominal(elastic_joint))
     }
 
-    /// Applied [u_t, u_r, τ, u_roll, u_yaw]: Table I's box on the first three (the planar
-    /// plant's own clamp), the symmetric bounds on the others, all switched by the same
-    /// `limits.enabled`.
+    /// Applied [u_t, u_r, τ, u_roll, u_yaw] ([`apply_limits`]).
     #[inline]
     pub fn apply_limits(&self, u: [f64; 5]) -> [f64; 5] {
-        let [u_t, u_r, tau] = self.planar.limits.apply([u[0], u[1], u[2]]);
-        if !self.planar.limits.enabled {
-            return u;
-        }
-        let roll = u[3].clamp(-self.limits.u_roll_max, self.limits.u_roll_max);
-        let yaw = u[4].clamp(-self.limits.u_yaw_max, self.limits.u_yaw_max);
-        [u_t, u_r, tau, roll, yaw]
+        apply_limits(&self.planar.limits, &self.limits, u)
     }
 
     pub fn validate(&self) -> Result<(), String> {

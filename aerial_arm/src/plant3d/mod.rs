@@ -20,7 +20,7 @@ pub mod sensors;
 pub mod simulator;
 pub mod state;
 
-pub use config::{OutOfPlane, OutOfPlaneInitial, OutOfPlaneLimits, Plant3Config};
+pub use config::{OutOfPlane, OutOfPlaneInitial, OutOfPlaneLimits, Plant3Config, apply_limits};
 pub use simulator::Plant3;
 pub use state::State3;
 
