@@ -11,6 +11,7 @@ pub mod dynamics;
 pub mod params;
 pub mod plant;
 pub mod plant3d;
+pub mod qbmove;
 pub mod scalar;
 
 pub use params::Params;
