@@ -5,6 +5,7 @@
 //! time with the inputs held, stopping exactly on every event instant.
 
 mod config;
+pub mod joint;
 mod rk4;
 pub(crate) mod sensors;
 pub(crate) mod simulator;

@@ -10,6 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::config::PlantConfig;
+use super::joint::ExternalJoint;
 use super::rk4;
 use super::sensors::{SNAP, Sensors};
 use crate::dynamics::{THETA1M, THETA12, end_effector, end_effector_velocity};
@@ -41,6 +42,8 @@ pub struct Plant {
     applied: [f64; 3],
     grasp: GraspPhase,
     sensors: Sensors,
+    /// `Some` in the external-joint mode ([`Plant::with_external_joint`]).
+    external: Option<ExternalJoint>,
 }
 
 /// A step that would take more internal steps than this is refused rather than run for
@@ -84,9 +87,67 @@ impl Plant {
             applied: config.limits.apply([0.0; 3]),
             grasp,
             sensors,
+            external: None,
         };
         plant.fire_grasp(start_time);
         Ok(plant)
+    }
+
+    /// A plant in the external-joint mode (`joint_mode` = external): the joint torque is
+    /// the third input, from a device simulated elsewhere (see [`super::joint`]). The
+    /// device is the joint's elasticity, so Case-E (`elastic_joint` = true) is refused.
+    pub fn with_external_joint(config: PlantConfig, start_time: f64) -> Result<Plant, String> {
+        if config.params.elastic_joint {
+            return Err(
+                "elastic_joint = true is inconsistent with external_joint = true: the \
+                        external device is the joint's elasticity (use elastic_joint = false)"
+                    .to_string(),
+            );
+        }
+        let mut plant = Plant::new(config, start_time)?;
+        plant.external = Some(ExternalJoint {
+            stiffness: 0.0,
+            q_start: ExternalJoint::relative(&plant.q),
+        });
+        plant.applied[2] = 0.0;
+        Ok(plant)
+    }
+
+    /// True in the external-joint mode.
+    pub fn external_joint(&self) -> bool {
+        self.external.is_some()
+    }
+
+    /// The parameters the equations of motion use now: [`Plant::params`], or in the
+    /// external-joint mode the same with no rotor (Case-R, Jm = 0).
+    pub fn dynamics_params(&self) -> Params {
+        match self.external {
+            Some(_) => ExternalJoint::dynamics_params(&self.params),
+            None => self.params,
+        }
+    }
+
+    /// A step of the external-joint mode: `u = [u_t, u_r, τ_joint]` and the device's
+    /// stiffness σ ≥ 0 at the step's start, through which τ_joint is extrapolated over
+    /// the step (0: held).
+    pub fn step_joint(
+        &mut self,
+        t: f64,
+        h: f64,
+        u: [f64; 3],
+        stiffness: f64,
+    ) -> Result<(), String> {
+        let Some(joint) = self.external.as_mut() else {
+            return Err("step_joint needs the external-joint mode".to_string());
+        };
+        if !(stiffness >= 0.0 && stiffness.is_finite()) {
+            return Err(format!(
+                "joint_stiffness = {stiffness} must be non-negative and finite"
+            ));
+        }
+        joint.stiffness = stiffness;
+        joint.q_start = ExternalJoint::relative(&self.q);
+        self.step(t, h, u)
     }
 
     /// Advance from `t` to `t + h` with the inputs `u = [u_t, u_r, τ]` held (after the
@@ -94,7 +155,8 @@ impl Plant {
     /// reports the time; the plant never exposes NaN.
     pub fn step(&mut self, t: f64, h: f64, u: [f64; 3]) -> Result<(), String> {
         check_step(t, h, &u, self.config.max_step)?;
-        let u = self.config.limits.apply(u);
+        // In the external-joint mode the device limits its own torque.
+        let u = self.apply_limits(u);
         self.applied = u;
         let t_end = t + h;
         let mut now = t;
@@ -112,7 +174,11 @@ impl Plant {
 
     /// The inputs the actuators deliver for the commanded `u` (what `step` would apply).
     pub fn apply_limits(&self, u: [f64; 3]) -> [f64; 3] {
-        self.config.limits.apply(u)
+        let mut applied = self.config.limits.apply(u);
+        if self.external.is_some() {
+            applied[2] = u[2];
+        }
+        applied
     }
 
     pub fn config(&self) -> &PlantConfig {
@@ -190,7 +256,17 @@ impl Plant {
     #[inline]
     fn advance(&mut self, now: f64, next: f64, u: &[f64; 3]) -> Result<(), String> {
         let f_ext = self.impact_force();
-        let (mut q, mut qd) = rk4::step(&self.params, &self.q, &self.qd, u, &f_ext, next - now);
+        let (mut q, mut qd) = match &self.external {
+            None => rk4::step(&self.params, &self.q, &self.qd, u, &f_ext, next - now),
+            Some(joint) => rk4::step_with(
+                &ExternalJoint::dynamics_params(&self.params),
+                &self.q,
+                &self.qd,
+                |q| joint.inputs(u, q),
+                &f_ext,
+                next - now,
+            ),
+        };
         if !self.params.elastic_joint {
             q[THETA1M] = q[THETA12];
             qd[THETA1M] = qd[THETA12];

@@ -3,6 +3,7 @@
 mod accuracy;
 mod conservation;
 mod equilibria;
+mod external_joint;
 mod grasp;
 mod lagrange;
 mod noise;
