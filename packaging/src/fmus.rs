@@ -35,6 +35,11 @@ pub const FMUS: &[Fmu] = &[
         describe_bin: "aerial_arm_3d_plant_describe",
         model_identifier: "AerialArm3DPlant",
     },
+    Fmu {
+        package: "fmu_qbmove",
+        describe_bin: "qbmove_vsa_describe",
+        model_identifier: "QbmoveVSA",
+    },
 ];
 
 impl Fmu {

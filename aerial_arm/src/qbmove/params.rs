@@ -15,6 +15,16 @@ pub const RATE_MEAS: f64 = 500.0;
 /// (ω h)⁵ / 120 is ~1e-12.
 pub const DEFAULT_QB_STEP: f64 = 1e-4;
 
+/// Motor inertia, viscous friction, position gain and torque limit: the plugin's values.
+pub const JM_QB: f64 = 0.0233;
+pub const BM_QB: f64 = 0.0019;
+pub const KP_QB: f64 = 250.0;
+pub const TAU_MAX_QB: f64 = 6.0;
+/// 2 √(kp J), critically damped, to four digits (a test checks it).
+pub const KD_QB: f64 = 4.827;
+/// Our largest preset (see [`QbmoveParams::preset_max`]).
+pub const PRESET_MAX_QB: f64 = 0.7;
+
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct QbmoveParams {
     pub springs: Springs,
@@ -40,16 +50,15 @@ pub struct QbmoveParams {
 }
 
 impl QbmoveParams {
-    pub fn qbmove() -> Self {
-        let (jm, kp) = (0.0233, 250.0);
+    pub const fn qbmove() -> Self {
         QbmoveParams {
             springs: Springs::qbmove(),
-            jm,
-            bm: 0.0019,
-            kp,
-            kd: 2.0 * (kp * jm).sqrt(),
-            tau_max: 6.0,
-            preset_max: 0.7,
+            jm: JM_QB,
+            bm: BM_QB,
+            kp: KP_QB,
+            kd: KD_QB,
+            tau_max: TAU_MAX_QB,
+            preset_max: PRESET_MAX_QB,
             rate_meas: RATE_MEAS,
             max_step: DEFAULT_QB_STEP,
         }

@@ -9,6 +9,11 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The plugin's spring parameters: k [N m], a [1/rad], the stop [rad].
+pub const SPRING_K_QB: f64 = 0.0019;
+pub const SPRING_A_QB: f64 = 8.9992;
+pub const MAX_DEF_QB: f64 = 0.8;
+
 /// The two elastic elements of the device.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Springs {
@@ -24,9 +29,9 @@ impl Springs {
     /// The Gazebo plugin's defaults (see the module comment).
     pub const fn qbmove() -> Self {
         Springs {
-            k: [0.0019, 0.0019],
-            a: [8.9992, 8.9992],
-            max_def: 0.8,
+            k: [SPRING_K_QB; 2],
+            a: [SPRING_A_QB; 2],
+            max_def: MAX_DEF_QB,
         }
     }
 

@@ -193,3 +193,11 @@ fn tracks_an_equilibrium_step_within_the_loop_time() {
         assert!(residual.abs() < 0.003, "motor {i}: {residual}");
     }
 }
+
+#[test]
+fn default_position_loop_is_critically_damped() {
+    let p = QbmoveParams::qbmove();
+    let zeta = p.kd / (2.0 * (p.kp * p.jm).sqrt());
+    // KD_QB is 2 √(kp J) rounded to four digits: ζ within 1e-4 of 1.
+    assert!((zeta - 1.0).abs() < 1e-4, "{zeta}");
+}
