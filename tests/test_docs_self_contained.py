@@ -41,8 +41,8 @@ def test_no_tracked_file_refers_outside_the_repository():
 
 def test_the_check_sees_an_outside_reference(tmp_path):
     # The patterns catch the forms the project once used.
-    for text in ["see `" + "shared/design/model.md`", "(.." + "/shared/design/fmi.md)",
-                 "../" + "seeds/000.txt"]:
+    for text in ["see `sha" + "red/design/model.md`", "(../sha" + "red/design/fmi.md)",
+                 "../see" + "ds/000.txt"]:
         assert any(p.search(text) for p in OUTSIDE), text
     assert not any(p.search("docs/model.md, the shared parameters") for p in OUTSIDE)
 

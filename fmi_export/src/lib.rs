@@ -23,6 +23,7 @@
 
 pub mod ffi;
 pub mod fmu_state;
+pub mod initial_dependencies;
 mod instance;
 pub mod logging;
 mod model;

@@ -1,7 +1,8 @@
 //! AerialArmController's interface: every variable, once. Names, units and defaults are the
-//! contract of `shared/design/interface.md`; the model parameters mirror the plant's (same
+//! contract of `docs/interface.md`; the model parameters mirror the plant's (same
 //! names, Table I defaults) because they are the controller's belief about that plant.
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::control::config::{DEFAULT_LC_POLES, DEFAULT_TG_POLES, DEFAULT_U_T_FLOOR};
@@ -102,23 +103,28 @@ static VARIABLES: [Variable; 56] = [
         vr::U_T,
         "N",
         "Thrust command: a controller state (two integrators), no direct feedthrough",
-    ),
-    output("u_r", vr::U_R, "N.m", "PVTOL torque command").depends_on(ALL_INPUTS),
+    )
+    .initial_depends_on(knowns::U_T),
+    output("u_r", vr::U_R, "N.m", "PVTOL torque command")
+        .initial_depends_on(knowns::U_R)
+        .depends_on(ALL_INPUTS),
     output(
         "tau",
         vr::TAU,
         "N.m",
         "Motor torque command (a controller state in Case-R, direct in Case-E)",
     )
+    .initial_depends_on(knowns::TAU)
     .depends_on(ALL_INPUTS),
-    output("x1_d", vr::X1_D, "m", "Desired x1 (TG output)"),
-    output("z1_d", vr::Z1_D, "m", "Desired z1 (TG output)"),
+    output("x1_d", vr::X1_D, "m", "Desired x1 (TG output)").initial_depends_on(knowns::X1_D),
+    output("z1_d", vr::Z1_D, "m", "Desired z1 (TG output)").initial_depends_on(knowns::Z1_D),
     output(
         "theta12_d",
         vr::THETA12_D,
         "rad",
         "Desired theta12 (TG output)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12_D),
     param(
         "g",
         vr::G,
@@ -354,6 +360,7 @@ static VARIABLES: [Variable; 56] = [
     Variable::boolean_parameter("known_object_mass", vr::KNOWN_OBJECT_MASS, false)
         .describe("Switch the model to the post-grasp parameters (m_o) at t_g"),
     Variable::boolean_output("thrust_floor_active", vr::THRUST_FLOOR_ACTIVE)
+        .initial_depends_on(knowns::THRUST_FLOOR_ACTIVE)
         .describe("|u_t| < u_t_floor: the linearization is regularized, not exact"),
     Variable::boolean_parameter("zoh_compensation", vr::ZOH_COMPENSATION, true).describe(
         "Output each plant input's mean over the coming step (taken as long as the last one) \

@@ -2,6 +2,7 @@
 //! `docs/interface.md` (the same inputs, outputs and shared parameters as
 //! AerialArmController, with the same names, units and defaults), plus its own LQR weights.
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::control::ControllerConfig;
@@ -36,6 +37,7 @@ const fn command(name: &'static str, vr: u32, unit: &'static str, what: &'static
         .unit(unit)
         .describe(what)
         .depends_on(&STATE)
+        .initial_depends_on(knowns::COMMAND)
 }
 
 const fn desired(name: &'static str, vr: u32, unit: &'static str, what: &'static str) -> Variable {
@@ -74,9 +76,9 @@ static VARIABLES: &[Variable] = &[
     command("u_t", vr::U_T, "N", "Thrust command (wire to the plant's u_t)"),
     command("u_r", vr::U_R, "N.m", "PVTOL torque command (wire to u_r)"),
     command("tau", vr::TAU, "N.m", "Motor torque command (wire to tau)"),
-    desired("x1_d", vr::X1_D, "m", "Desired x1 (TG output)"),
-    desired("z1_d", vr::Z1_D, "m", "Desired z1 (TG output)"),
-    desired("theta12_d", vr::THETA12_D, "rad", "Desired theta12 (TG output)"),
+    desired("x1_d", vr::X1_D, "m", "Desired x1 (TG output)").initial_depends_on(knowns::X1_D),
+    desired("z1_d", vr::Z1_D, "m", "Desired z1 (TG output)").initial_depends_on(knowns::Z1_D),
+    desired("theta12_d", vr::THETA12_D, "rad", "Desired theta12 (TG output)").initial_depends_on(knowns::THETA12_D),
     param("g", vr::G, M.g, "m/s2", "Gravity (the controller's model)"),
     param("m1", vr::G + 1, M.m1, "kg", "PVTOL body mass (the controller's model)"),
     param("mm", vr::G + 2, M.mm, "kg", "Motor stator mass (the controller's model)"),

@@ -1,7 +1,8 @@
 //! AerialArmPlant's interface: every variable, once. Names, units and defaults are the
-//! contract of `shared/design/interface.md`; value references are dense per type and named
+//! contract of `docs/interface.md`; value references are dense per type and named
 //! in [`vr`] so the adaptor indexes `values.reals[vr::U_T as usize]` with no lookup.
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::params::{G_NOMINAL, JM_NOMINAL};
@@ -18,106 +19,126 @@ static VARIABLES: [Variable; 77] = [
         "N.m",
         "Motor torque command (on the link in Case-R, on the rotor in Case-E)",
     ),
-    output("x1", vr::X1, "m", "PVTOL CoM position, forward"),
-    output("z1", vr::Z1, "m", "PVTOL CoM position, down"),
-    output("theta1", vr::THETA1, "rad", "PVTOL attitude"),
+    output("x1", vr::X1, "m", "PVTOL CoM position, forward").initial_depends_on(knowns::X1),
+    output("z1", vr::Z1, "m", "PVTOL CoM position, down").initial_depends_on(knowns::Z1),
+    output("theta1", vr::THETA1, "rad", "PVTOL attitude").initial_depends_on(knowns::THETA1),
     output(
         "theta12",
         vr::THETA12,
         "rad",
         "Absolute link angle (0: hanging straight down)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12),
     output(
         "theta1m",
         vr::THETA1M,
         "rad",
         "Absolute motor angle (output side); equals theta12 in Case-R",
-    ),
-    output("x1_dot", vr::X1_DOT, "m/s", "PVTOL CoM velocity, forward"),
-    output("z1_dot", vr::Z1_DOT, "m/s", "PVTOL CoM velocity, down"),
-    output("theta1_dot", vr::THETA1_DOT, "rad/s", "PVTOL angular rate"),
-    output("theta12_dot", vr::THETA12_DOT, "rad/s", "Link angular rate"),
+    )
+    .initial_depends_on(knowns::THETA1M),
+    output("x1_dot", vr::X1_DOT, "m/s", "PVTOL CoM velocity, forward")
+        .initial_depends_on(knowns::X1_DOT),
+    output("z1_dot", vr::Z1_DOT, "m/s", "PVTOL CoM velocity, down")
+        .initial_depends_on(knowns::Z1_DOT),
+    output("theta1_dot", vr::THETA1_DOT, "rad/s", "PVTOL angular rate")
+        .initial_depends_on(knowns::THETA1_DOT),
+    output("theta12_dot", vr::THETA12_DOT, "rad/s", "Link angular rate")
+        .initial_depends_on(knowns::THETA12_DOT),
     output(
         "theta1m_dot",
         vr::THETA1M_DOT,
         "rad/s",
         "Motor angular rate; equals theta12_dot in Case-R",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_DOT),
     output(
         "x1_meas",
         vr::X1_MEAS,
         "m",
         "Measured x1 (camera: sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::X1_MEAS),
     output(
         "z1_meas",
         vr::Z1_MEAS,
         "m",
         "Measured z1 (camera: sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::Z1_MEAS),
     output(
         "theta1_meas",
         vr::THETA1_MEAS,
         "rad",
         "Measured theta1 (IMU: sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1_MEAS),
     output(
         "theta12_meas",
         vr::THETA12_MEAS,
         "rad",
         "Measured theta12 (encoder: sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12_MEAS),
     output(
         "theta1m_meas",
         vr::THETA1M_MEAS,
         "rad",
         "Measured theta1m (encoder: sampled at rate_att, noisy); equals theta12_meas in Case-R",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_MEAS),
     output(
         "x1_dot_meas",
         vr::X1_DOT_MEAS,
         "m/s",
         "Measured x1_dot (sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::X1_DOT_MEAS),
     output(
         "z1_dot_meas",
         vr::Z1_DOT_MEAS,
         "m/s",
         "Measured z1_dot (sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::Z1_DOT_MEAS),
     output(
         "theta1_dot_meas",
         vr::THETA1_DOT_MEAS,
         "rad/s",
         "Measured theta1_dot (sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1_DOT_MEAS),
     output(
         "theta12_dot_meas",
         vr::THETA12_DOT_MEAS,
         "rad/s",
         "Measured theta12_dot (sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12_DOT_MEAS),
     output(
         "theta1m_dot_meas",
         vr::THETA1M_DOT_MEAS,
         "rad/s",
         "Measured theta1m_dot (sampled at rate_att, noisy); equals theta12_dot_meas in Case-R",
-    ),
-    output("xe", vr::XE, "m", "End-effector position, forward"),
-    output("ze", vr::ZE, "m", "End-effector position, down"),
+    )
+    .initial_depends_on(knowns::THETA1M_DOT_MEAS),
+    output("xe", vr::XE, "m", "End-effector position, forward").initial_depends_on(knowns::XE),
+    output("ze", vr::ZE, "m", "End-effector position, down").initial_depends_on(knowns::ZE),
     output(
         "xe_dot",
         vr::XE_DOT,
         "m/s",
         "End-effector velocity, forward",
-    ),
-    output("ze_dot", vr::ZE_DOT, "m/s", "End-effector velocity, down"),
+    )
+    .initial_depends_on(knowns::XE_DOT),
+    output("ze_dot", vr::ZE_DOT, "m/s", "End-effector velocity, down")
+        .initial_depends_on(knowns::ZE_DOT),
     output(
         "u_t_applied",
         vr::U_T_APPLIED,
         "N",
         "Thrust after the actuator limits",
     )
+    .initial_depends_on(knowns::U_T_APPLIED)
     .depends_on(&["u_t"]),
     output(
         "u_r_applied",
@@ -125,6 +146,7 @@ static VARIABLES: [Variable; 77] = [
         "N.m",
         "PVTOL torque after the actuator limits",
     )
+    .initial_depends_on(knowns::U_R_APPLIED)
     .depends_on(&["u_r"]),
     output(
         "tau_applied",
@@ -132,6 +154,7 @@ static VARIABLES: [Variable; 77] = [
         "N.m",
         "Motor torque after the actuator limits",
     )
+    .initial_depends_on(knowns::TAU_APPLIED)
     .depends_on(&["tau"]),
     param(
         "g",
@@ -356,6 +379,7 @@ static VARIABLES: [Variable; 77] = [
     Variable::boolean_parameter("sampling_enabled", vr::SAMPLING_ENABLED, false)
         .describe("Sample and hold the *_meas outputs at rate_pos and rate_att"),
     Variable::boolean_output("grasped", vr::GRASPED)
+        .initial_depends_on(knowns::GRASPED)
         .describe("The object is held (true from t_g on)"),
     Variable::integer_parameter("noise_seed", vr::NOISE_SEED, 0)
         .describe("Seed of the noise generator: same seed, same noise"),

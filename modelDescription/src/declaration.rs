@@ -68,7 +68,17 @@ pub struct Variable {
     /// For outputs: the names of the inputs this output depends on directly (within the same
     /// communication point). Empty means "no direct dependency on any input".
     pub depends_on: &'static [&'static str],
+    /// For initial unknowns (outputs the FMU computes at initialization, calculated
+    /// parameters): the knowns of Initialization Mode (inputs and `initial="exact"`
+    /// variables) whose values this one is computed from there, given in groups that are
+    /// joined (so that tables can share lists). `None` leaves the `dependencies` attribute
+    /// out, which importers read as "depends on every known" and OMSimulator then treats as
+    /// an algebraic loop through every connected input.
+    pub initial_depends_on: Option<Knowns>,
 }
+
+/// Groups of variable names, joined: the knowns an initial unknown is computed from.
+pub type Knowns = &'static [&'static [&'static str]];
 
 impl Variable {
     const fn base(name: &'static str, vr: u32, ty: VarType, causality: Causality) -> Self {
@@ -98,6 +108,7 @@ impl Variable {
             max: None,
             description: "",
             depends_on: &[],
+            initial_depends_on: None,
         }
     }
 
@@ -162,6 +173,19 @@ impl Variable {
     pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
         self.depends_on = inputs;
         self
+    }
+
+    /// Declares what the variable's value at the end of Initialization Mode is computed
+    /// from (see [`Variable::initial_depends_on`]); `&[]` says "from no known at all".
+    pub const fn initial_depends_on(mut self, knowns: Knowns) -> Self {
+        self.initial_depends_on = Some(knowns);
+        self
+    }
+
+    /// The names of [`Variable::initial_depends_on`], joined; `None` if undeclared.
+    pub fn initial_dependencies(&self) -> Option<impl Iterator<Item = &'static str>> {
+        self.initial_depends_on
+            .map(|groups| groups.iter().flat_map(|g| g.iter().copied()))
     }
 
     /// Makes a parameter tunable (settable between steps).

@@ -89,6 +89,20 @@ pub enum DeclarationError {
         name: &'static str,
         dependency: &'static str,
     },
+    /// `initial_depends_on` on a variable that is no initial unknown.
+    InitialDependsOnNotInitialUnknown {
+        name: &'static str,
+    },
+    /// An initial dependency that is neither an input nor an `initial="exact"` variable.
+    InitialDependencyNotKnown {
+        name: &'static str,
+        dependency: &'static str,
+    },
+    /// An output's direct input dependency missing from its initial dependencies.
+    DirectDependencyNotInitial {
+        name: &'static str,
+        dependency: &'static str,
+    },
     /// The modelIdentifier names the shared library and prefixes its symbols, so it must be
     /// a C identifier.
     BadModelIdentifier {
@@ -180,6 +194,20 @@ impl fmt::Display for DeclarationError {
             E::DuplicateDependency { name, dependency } => {
                 write!(f, "\"{name}\" lists \"{dependency}\" twice")
             }
+            E::InitialDependsOnNotInitialUnknown { name } => write!(
+                f,
+                "\"{name}\": only initial unknowns declare initial dependencies"
+            ),
+            E::InitialDependencyNotKnown { name, dependency } => write!(
+                f,
+                "\"{name}\" is initialized from \"{dependency}\", which is neither an input \
+                 nor a variable with initial=\"exact\""
+            ),
+            E::DirectDependencyNotInitial { name, dependency } => write!(
+                f,
+                "\"{name}\" depends on input \"{dependency}\" but does not list it among its \
+                 initial dependencies"
+            ),
             E::BadModelIdentifier { identifier } => {
                 write!(f, "modelIdentifier \"{identifier}\" is not a C identifier")
             }

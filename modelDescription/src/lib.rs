@@ -22,8 +22,8 @@ mod tests;
 
 pub use cli::{describe, describe_main};
 pub use declaration::{
-    Causality, Initial, LogCategory, ModelDescription, ModelInfo, Start, VarType, Variability,
-    Variable,
+    Causality, Initial, Knowns, LogCategory, ModelDescription, ModelInfo, Start, VarType,
+    Variability, Variable,
 };
 pub use declaration_error::DeclarationError;
 pub use html::escape_html;

@@ -88,6 +88,14 @@ impl Variable {
             || self.effective_initial() == Some(Initial::Calculated)
     }
 
+    /// Whether the variable is a known of Initialization Mode, which an initial unknown may
+    /// list in its `dependencies`: an input, a variable with `initial="exact"`, or the
+    /// independent variable (the standard's list, in the schema's `InitialUnknowns`).
+    pub fn is_initial_known(&self) -> bool {
+        matches!(self.causality, Causality::Input | Causality::Independent)
+            || self.effective_initial() == Some(Initial::Exact)
+    }
+
     /// Whether the variable is an unknown of Initialization Mode (`InitialUnknowns`): an
     /// output the FMU computes or refines, or a calculated parameter. This project exposes no
     /// state derivatives, so the standard's third group is empty.

@@ -21,6 +21,7 @@ impl ModelDescription {
             check_start(v, &mut errors);
             check_bounds_and_unit(v, &mut errors);
             check_dependencies(self, v, &mut errors);
+            check_initial_dependencies(self, v, &mut errors);
         }
         if errors.is_empty() {
             Ok(())
@@ -290,6 +291,49 @@ fn check_dependencies(md: &ModelDescription, v: &Variable, e: &mut Vec<Declarati
             e.push(DeclarationError::DuplicateDependency {
                 name: v.name,
                 dependency,
+            });
+        }
+    }
+}
+
+/// The initial dependencies name declared knowns of Initialization Mode, once each, on an
+/// initial unknown only; and an output's direct input dependencies are among them (an input
+/// it reads at every communication point it reads at the first one too).
+fn check_initial_dependencies(md: &ModelDescription, v: &Variable, e: &mut Vec<DeclarationError>) {
+    let Some(knowns) = v.initial_dependencies() else {
+        return;
+    };
+    if !v.is_initial_unknown() {
+        e.push(DeclarationError::InitialDependsOnNotInitialUnknown { name: v.name });
+        return;
+    }
+    let mut seen = HashSet::new();
+    for dependency in knowns {
+        match md.by_name(dependency) {
+            None => e.push(DeclarationError::UnknownDependency {
+                name: v.name,
+                dependency,
+            }),
+            Some(d) if !d.is_initial_known() => {
+                e.push(DeclarationError::InitialDependencyNotKnown {
+                    name: v.name,
+                    dependency,
+                })
+            }
+            Some(_) => {}
+        }
+        if !seen.insert(dependency) {
+            e.push(DeclarationError::DuplicateDependency {
+                name: v.name,
+                dependency,
+            });
+        }
+    }
+    for &input in v.depends_on {
+        if !seen.contains(input) {
+            e.push(DeclarationError::DirectDependencyNotInitial {
+                name: v.name,
+                dependency: input,
             });
         }
     }

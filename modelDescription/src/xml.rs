@@ -107,10 +107,10 @@ impl ModelDescription {
         (!units.is_empty()).then_some(x::UnitDefinitions { units })
     }
 
-    /// Outputs with their direct input dependencies, and the initial unknowns. The initial
-    /// unknowns carry no `dependencies`: in Initialization Mode they are computed from
-    /// parameters as well as inputs, which the declaration does not record, and an absent
-    /// attribute ("depends on all knowns") is the statement that is always true.
+    /// Outputs with their direct input dependencies, and the initial unknowns with the
+    /// knowns they are computed from in Initialization Mode (inputs and exact parameters, as
+    /// declared in `initial_depends_on`; left out where undeclared, which reads "depends on
+    /// all knowns", the statement that is always true).
     fn model_structure(&self) -> x::ModelStructure {
         let outputs: Vec<x::Unknown> = self
             .indexed()
@@ -123,22 +123,19 @@ impl ModelDescription {
                     .collect();
                 inputs.sort_unstable();
                 inputs.dedup();
-                let join = |items: Vec<String>| items.join(" ");
-                x::Unknown {
-                    index,
-                    dependencies_kind: (!inputs.is_empty())
-                        .then(|| join(inputs.iter().map(|_| "dependent".to_string()).collect())),
-                    dependencies: Some(join(inputs.iter().map(usize::to_string).collect())),
-                }
+                self.unknown(index, v.depends_on.iter().copied())
             })
             .collect();
         let initial_unknowns: Vec<x::Unknown> = self
             .indexed()
             .filter(|(_, v)| v.is_initial_unknown())
-            .map(|(index, _)| x::Unknown {
-                index,
-                dependencies: None,
-                dependencies_kind: None,
+            .map(|(index, v)| match v.initial_dependencies() {
+                Some(knowns) => self.unknown(index, knowns),
+                None => x::Unknown {
+                    index,
+                    dependencies: None,
+                    dependencies_kind: None,
+                },
             })
             .collect();
         x::ModelStructure {
@@ -146,6 +143,22 @@ impl ModelDescription {
             initial_unknowns: (!initial_unknowns.is_empty()).then_some(x::UnknownList {
                 unknowns: initial_unknowns,
             }),
+        }
+    }
+
+    /// One `<Unknown>` depending on the variables `names`, by ascending index as the
+    /// standard orders them; each enters "without a particular structure" (`dependent`).
+    /// An empty list is written as such: "depends on none".
+    fn unknown(&self, index: usize, names: impl Iterator<Item = &'static str>) -> x::Unknown {
+        let mut knowns: Vec<usize> = names.filter_map(|name| self.index_of(name)).collect();
+        knowns.sort_unstable();
+        knowns.dedup();
+        let join = |items: Vec<String>| items.join(" ");
+        x::Unknown {
+            index,
+            dependencies_kind: (!knowns.is_empty())
+                .then(|| join(knowns.iter().map(|_| "dependent".to_string()).collect())),
+            dependencies: Some(join(knowns.iter().map(usize::to_string).collect())),
         }
     }
 

@@ -80,6 +80,10 @@ fn changing_any_attribute_changes_the_guid() {
             "dependencies",
             with_variable(8, |v| v.depends_on = &["force"]),
         ),
+        (
+            "initial dependencies",
+            with_variable(7, |v| v.initial_depends_on = Some(&[&["mass"]])),
+        ),
         ("model name", with_info(|i| i.model_name = "Other")),
         ("identifier", with_info(|i| i.model_identifier = "Other")),
         ("version", with_info(|i| i.version = "1.2.4")),

@@ -49,17 +49,23 @@ pub static VARIABLES: [Variable; 16] = [
         .max(5.0),
     Variable::real_output("position", 5)
         .unit("m")
-        .describe("depends on no input"),
+        .describe("depends on no input")
+        .initial_depends_on(&[&["mass", "enabled"]]),
+    // Groups are joined and listed by ascending index.
     Variable::real_output("accel", 6)
         .unit("m/s2")
-        .depends_on(&["torque", "force"]),
+        .depends_on(&["torque", "force"])
+        .initial_depends_on(&[&["torque", "force"], &["mass"]]),
     Variable::boolean_output("flag", 1),
-    // A calculated parameter: an initial unknown although it is no output.
+    // A calculated parameter: an initial unknown although it is no output; computed from no
+    // known at all.
     Variable {
         causality: Causality::CalculatedParameter,
         initial: Some(Initial::Calculated),
         start: Start::None,
-        ..Variable::real_parameter("inertia", 7, 0.0).unit("kg.m2")
+        ..Variable::real_parameter("inertia", 7, 0.0)
+            .unit("kg.m2")
+            .initial_depends_on(&[])
     },
     // An output fixed by its start value: not an initial unknown.
     Variable {

@@ -225,9 +225,17 @@ fn units_must_be_in_the_table_and_on_reals() {
     );
 }
 
+/// `accel` depending on `inputs` directly, with no initial dependencies to agree with.
+fn without_initial(index: usize, inputs: &'static [&'static str]) -> ModelDescription {
+    with_variable(index, |v| {
+        v.depends_on = inputs;
+        v.initial_depends_on = None;
+    })
+}
+
 #[test]
 fn dependencies_must_name_declared_inputs_of_outputs() {
-    let md = with_variable(8, |v| v.depends_on = &["force", "thrust"]);
+    let md = without_initial(8, &["force", "thrust"]);
     assert_eq!(
         errors(&md),
         [E::UnknownDependency {
@@ -235,7 +243,7 @@ fn dependencies_must_name_declared_inputs_of_outputs() {
             dependency: "thrust"
         }]
     );
-    let md = with_variable(8, |v| v.depends_on = &["mass"]);
+    let md = without_initial(8, &["mass"]);
     assert_eq!(
         errors(&md),
         [E::DependencyNotInput {
@@ -243,7 +251,7 @@ fn dependencies_must_name_declared_inputs_of_outputs() {
             dependency: "mass"
         }]
     );
-    let md = with_variable(8, |v| v.depends_on = &["force", "force"]);
+    let md = without_initial(8, &["force", "force"]);
     assert_eq!(
         errors(&md),
         [E::DuplicateDependency {
@@ -253,6 +261,63 @@ fn dependencies_must_name_declared_inputs_of_outputs() {
     );
     let md = with_variable(0, |v| v.depends_on = &["force"]);
     assert_eq!(errors(&md), [E::DependsOnNotOutput { name: "mass" }]);
+}
+
+#[test]
+fn initial_dependencies_must_name_knowns_of_initial_unknowns() {
+    // accel (8) is an initial unknown; mass a parameter (exact), force an input.
+    let md = with_variable(8, |v| {
+        v.initial_depends_on = Some(&[&["force", "torque", "nothing"]])
+    });
+    assert_eq!(
+        errors(&md),
+        [E::UnknownDependency {
+            name: "accel",
+            dependency: "nothing"
+        }]
+    );
+    // Another initial unknown is no known; an output fixed by its start value ("offset",
+    // initial = exact) is one.
+    let md = with_variable(8, |v| {
+        v.initial_depends_on = Some(&[&["force", "torque", "position", "offset"]])
+    });
+    assert_eq!(
+        errors(&md),
+        [E::InitialDependencyNotKnown {
+            name: "accel",
+            dependency: "position"
+        }]
+    );
+    let md = with_variable(8, |v| {
+        v.initial_depends_on = Some(&[&["force", "torque"], &["mass", "force"]])
+    });
+    assert_eq!(
+        errors(&md),
+        [E::DuplicateDependency {
+            name: "accel",
+            dependency: "force"
+        }]
+    );
+    // What an output reads at every communication point it reads at the first one.
+    let md = with_variable(8, |v| v.initial_depends_on = Some(&[&["force", "mass"]]));
+    assert_eq!(
+        errors(&md),
+        [E::DirectDependencyNotInitial {
+            name: "accel",
+            dependency: "torque"
+        }]
+    );
+    // Only initial unknowns declare them: not a parameter, not an exact output.
+    let md = with_variable(0, |v| v.initial_depends_on = Some(&[]));
+    assert_eq!(
+        errors(&md),
+        [E::InitialDependsOnNotInitialUnknown { name: "mass" }]
+    );
+    let md = with_variable(11, |v| v.initial_depends_on = Some(&[]));
+    assert_eq!(
+        errors(&md),
+        [E::InitialDependsOnNotInitialUnknown { name: "offset" }]
+    );
 }
 
 #[test]

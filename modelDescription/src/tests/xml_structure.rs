@@ -211,7 +211,27 @@ fn initial_unknowns_are_calculated_or_approx_outputs_and_calculated_parameters()
         .map(|n| TEST.index_of(n).unwrap().to_string())
         .to_vec();
     assert_eq!(listed, expected);
-    assert!(unknowns.iter().all(|u| u.attr("dependencies").is_none()));
+    let deps: Vec<(Option<&str>, Option<&str>)> = unknowns
+        .iter()
+        .map(|u| (u.attr("dependencies"), u.attr("dependenciesKind")))
+        .collect();
+    let index = |name| TEST.index_of(name).unwrap();
+    assert_eq!((index("mass"), index("enabled")), (1, 5));
+    assert_eq!(
+        deps,
+        [
+            // position: from mass and enabled.
+            (Some("1 5"), Some("dependent dependent")),
+            // accel: its groups joined, by ascending index.
+            (Some("1 6 7"), Some("dependent dependent dependent")),
+            // flag: undeclared, so "depends on every known".
+            (None, None),
+            // inertia: declared empty, "depends on none".
+            (Some(""), None),
+            (None, None),
+            (None, None),
+        ]
+    );
 }
 
 #[test]

@@ -77,6 +77,8 @@ static VARIABLES: [Variable; 10] = [
         max: None,
         description: "Steps taken",
         depends_on: &[],
+        // None taken yet.
+        initial_depends_on: Some(&[]),
     },
     Variable::boolean_parameter("frozen", vr::FROZEN, false).tunable(),
     Variable::boolean_output("saturated", vr::SATURATED),
