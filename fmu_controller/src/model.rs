@@ -56,12 +56,14 @@ pub fn config_from(values: &Values) -> Result<ControllerConfig, ModelError> {
         grasp_shape: GraspShape {
             x_travel: real(values, vr::GRASP_X_TRAVEL),
             z_amplitude: real(values, vr::GRASP_Z_AMPLITUDE),
+            z_after: real(values, vr::GRASP_Z_AFTER),
             theta12_amplitude: real(values, vr::GRASP_THETA12_AMPLITUDE),
         },
         oscillation: Oscillation {
             period: real(values, vr::OSC_PERIOD),
             amplitude: real(values, vr::OSC_AMPLITUDE),
             ramp: real(values, vr::OSC_RAMP),
+            peak_time: real(values, vr::OSC_PEAK_TIME),
         },
         lc_poles: triple(values, vr::LC_POLE_X1),
         tg_poles: triple(values, vr::TG_POLE_X1),

@@ -5,10 +5,15 @@
 mod knowns;
 pub mod vr;
 
-use aerial_arm::control::config::{DEFAULT_LC_POLES, DEFAULT_TG_POLES, DEFAULT_U_T_FLOOR};
+use aerial_arm::control::config::{
+    ControllerConfig, DEFAULT_LC_POLES, DEFAULT_TG_POLES, DEFAULT_U_T_FLOOR,
+};
 use aerial_arm::params::{G_NOMINAL, JM_NOMINAL};
 use model_description::declare::{input, non_negative, output, param};
 use model_description::{ModelDescription, ModelInfo, Variable};
+
+/// The defaults of the trajectory parameters: the report's scenarios (`control::reference`).
+const NOMINAL: ControllerConfig = ControllerConfig::nominal(false);
 
 /// Every input the control law reads at the same instant: u_r (and τ in Case-E) depend on
 /// all of them directly; the references only matter with `trajectory` = 3, but the
@@ -29,7 +34,7 @@ const ALL_INPUTS: &[&str] = &[
     "theta12_ref",
 ];
 
-static VARIABLES: [Variable; 56] = [
+static VARIABLES: [Variable; 58] = [
     input(
         "x1",
         vr::X1,
@@ -226,35 +231,43 @@ static VARIABLES: [Variable; 56] = [
     param(
         "t_g",
         vr::T_G,
-        2.67,
+        NOMINAL.t_g,
         "s",
         "Grasp instant: model switch (known_object_mass) and timing of trajectory 1",
     ),
     non_negative(
         "m_o",
         vr::M_O,
-        0.5,
+        NOMINAL.m_o,
         "kg",
         "Object mass assumed when known_object_mass",
     ),
     non_negative(
         "osc_period",
         vr::OSC_PERIOD,
-        0.255,
+        NOMINAL.oscillation.period,
         "s",
         "Trajectory 2: period of the theta12 sinusoid (must be positive)",
     ),
     param(
         "osc_amplitude",
         vr::OSC_AMPLITUDE,
-        0.7,
+        NOMINAL.oscillation.amplitude,
         "rad",
         "Trajectory 2: amplitude of the desired theta12 after the ramp",
+    ),
+    param(
+        "osc_peak_time",
+        vr::OSC_PEAK_TIME,
+        NOMINAL.oscillation.peak_time,
+        "s",
+        "Trajectory 2: theta12_d = theta12_d0 + a(t) cos(2 pi (t - osc_peak_time) / \
+         osc_period); the default is where the report's Figs. 5-6 have a peak",
     ),
     non_negative(
         "osc_ramp",
         vr::OSC_RAMP,
-        3.0,
+        NOMINAL.oscillation.ramp,
         "s",
         "Trajectory 2: the amplitude grows linearly from 0 over this time from t = 0",
     ),
@@ -282,23 +295,30 @@ static VARIABLES: [Variable; 56] = [
     param(
         "grasp_x_travel",
         vr::GRASP_X_TRAVEL,
-        10.0,
+        NOMINAL.grasp_shape.x_travel,
         "m",
-        "Trajectory 1: distance travelled along x1, fastest at t_g",
+        "Trajectory 1: x1 step at t = 0, shaped by the report's TG (pole -1.886 rad/s)",
     ),
     param(
         "grasp_z_amplitude",
         vr::GRASP_Z_AMPLITUDE,
-        0.25,
+        NOMINAL.grasp_shape.z_amplitude,
         "m",
-        "Trajectory 1: z1 starts this much up (-z), is this much down at t_g, rises back",
+        "Trajectory 1: z1 plateau (down) from t = 0 to t_g, shaped by a TG pole -5 rad/s",
     ),
     param(
         "grasp_theta12_amplitude",
         vr::GRASP_THETA12_AMPLITUDE,
-        0.5,
+        NOMINAL.grasp_shape.theta12_amplitude,
         "rad",
-        "Trajectory 1: largest theta12, reached at t_g",
+        "Trajectory 1: theta12 plateau from t = 0 (TG pole -5 rad/s), held through t_g",
+    ),
+    param(
+        "grasp_z_after",
+        vr::GRASP_Z_AFTER,
+        NOMINAL.grasp_shape.z_after,
+        "m",
+        "Trajectory 1: z1 plateau from t_g on (negative: up), shaped by a TG pole -5 rad/s",
     ),
     param(
         "lc_pole_x1",

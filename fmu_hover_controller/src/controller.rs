@@ -14,10 +14,10 @@
 //! the grasp, switched in at t_g). Nothing else is scheduled: this is the linear controller a
 //! near-hover design gives, the baseline exact linearization is compared against.
 
+use aerial_arm::control::ControllerConfig;
 use aerial_arm::control::gains::quadruple_pole;
-use aerial_arm::control::reference::reference;
+use aerial_arm::control::reference::{initial_tg_state, reference};
 use aerial_arm::control::tg::{self, TgState};
-use aerial_arm::control::{ControllerConfig, Trajectory};
 use aerial_arm::dynamics::hover_inputs;
 use aerial_arm::params::Params;
 use serde::{Deserialize, Serialize};
@@ -61,7 +61,7 @@ pub struct HoverOutputs {
 
 impl HoverController {
     /// Validated, with the gains designed and the TG at the start of the run at t0.
-    pub fn new(config: HoverConfig, t0: f64, refs: &[f64; 3]) -> Result<Self, String> {
+    pub fn new(config: HoverConfig, t0: f64, _refs: &[f64; 3]) -> Result<Self, String> {
         config.base.validate()?;
         let base = &config.base;
         let theta12 = base.desired_start[2];
@@ -87,19 +87,15 @@ impl HoverController {
             tg_lambda_max: base.tg_poles.iter().fold(0.0, |m, p| m.max(-p)),
             tg: [[0.0; 4]; 3],
         };
-        c.restart(t0, refs);
+        c.restart(t0);
         Ok(c)
     }
 
-    /// The TG at rest at the desired start (trajectory 1: at its reference at t0), as
+    /// The TG at rest at the desired start (trajectory 1: on its profile at t0), as
     /// AerialArmController starts it.
-    pub fn restart(&mut self, t0: f64, refs: &[f64; 3]) {
+    pub fn restart(&mut self, t0: f64) {
         let base = &self.config.base;
-        let start = match base.trajectory {
-            Trajectory::Grasp => reference(base, t0, refs),
-            _ => base.desired_start,
-        };
-        self.tg = start.map(|y| [y, 0.0, 0.0, 0.0]);
+        self.tg = initial_tg_state(base, t0);
     }
 
     fn law_at(&self, t: f64) -> &Law {

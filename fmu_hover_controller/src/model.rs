@@ -38,10 +38,12 @@ pub fn config_from(values: &Values) -> Result<HoverConfig, String> {
     base.known_object_mass = values.booleans[vr::KNOWN_OBJECT_MASS as usize];
     base.grasp_shape.x_travel = real(values, vr::GRASP_X_TRAVEL);
     base.grasp_shape.z_amplitude = real(values, vr::GRASP_Z_AMPLITUDE);
+    base.grasp_shape.z_after = real(values, vr::GRASP_Z_AFTER);
     base.grasp_shape.theta12_amplitude = real(values, vr::GRASP_THETA12_AMPLITUDE);
     base.oscillation.period = real(values, vr::OSC_PERIOD);
     base.oscillation.amplitude = real(values, vr::OSC_AMPLITUDE);
     base.oscillation.ramp = real(values, vr::OSC_RAMP);
+    base.oscillation.peak_time = real(values, vr::OSC_PEAK_TIME);
     base.tg_poles = block(values, vr::TG_POLE_X1);
     Ok(HoverConfig {
         base,

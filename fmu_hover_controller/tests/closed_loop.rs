@@ -57,14 +57,15 @@ fn tracks_the_case_r_grasp_and_switches_model_at_t_g() {
         10.0,
         H,
     );
-    // A linear controller lags a 4.4 m/s pass by its feedback alone: decimetres in x1, a
-    // few centimetres in z1 and θ12 (measured: 0.29 m, 3 cm, 0.06 rad).
+    // A linear controller lags the report's 4.2 m/s pass (2.6 m/s at the catch) by its
+    // feedback alone: decimetres in x1, a few centimetres in z1 and θ12.
     assert!(run.peak_error(0, 2.67, 10.1) < 0.4);
     assert!(run.peak_error(1, 2.67, 10.1) < 0.06);
     assert!(run.peak_error(2, 2.67, 10.1) < 0.1);
     let end = run.last();
+    // At rest at the trajectory's end: x1 10 m on, z1 0.4 m up, θ12 on its 0.5 rad plateau.
     assert!(
-        (end[0] - 10.0).abs() < 0.02 && end[3].abs() < 0.02,
+        (end[0] - 10.0).abs() < 0.02 && (end[1] + 0.4).abs() < 0.02 && (end[3] - 0.5).abs() < 0.02,
         "{end:?}"
     );
     let c = HoverController::new(config, 0.0, &[0.0; 3]).unwrap();

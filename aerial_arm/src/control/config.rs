@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::gains::validate_pole;
+use super::reference::{OSC_PEAK_TIME, OSC_PERIOD};
 use crate::params::Params;
 
 /// LC poles [rad/s] for (x1, z1, θ12), each of multiplicity four. Why these values: see
@@ -50,27 +51,32 @@ impl Trajectory {
     }
 }
 
-/// The shape of trajectory 1 (added to the desired start pose).
+/// The steps and plateaus of trajectory 1, relative to the desired start pose; how they
+/// are shaped and why these defaults: [`super::reference`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GraspShape {
-    /// `grasp_x_travel` [m]: x1 travels this far, fastest at t_g.
+    /// `grasp_x_travel` [m]: the x1 step at t = 0.
     pub x_travel: f64,
-    /// `grasp_z_amplitude` [m]: z1 starts this much above (−z), is this much below at t_g
-    /// and rises back.
+    /// `grasp_z_amplitude` [m]: z1's plateau from t = 0 to t_g (positive: down).
     pub z_amplitude: f64,
-    /// `grasp_theta12_amplitude` [rad]: θ12 peaks at this value at t_g.
+    /// `grasp_z_after` [m]: z1's plateau from t_g on (negative: above the start).
+    pub z_after: f64,
+    /// `grasp_theta12_amplitude` [rad]: θ12's plateau from t = 0, reached before t_g.
     pub theta12_amplitude: f64,
 }
 
 /// Trajectory 2's θ12 sinusoid.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Oscillation {
-    /// `osc_period` [s]; the report's free-swing period of the Case-E arm, 0.255 s.
+    /// `osc_period` [s]; the report's free-swing period of Table I's Case-E arm, 0.255 s.
     pub period: f64,
-    /// `osc_amplitude` [rad] of the desired θ12 after the ramp.
+    /// `osc_amplitude` [rad] of the desired θ12 after the ramp. The report's 0.2 rad: its
+    /// Fig. 5 insets (θ12 maxima 0.18–0.22 rad, θ̇12 4.8–5.1 rad/s = 0.2 · 2π/0.255).
     pub amplitude: f64,
     /// `osc_ramp` [s]: the amplitude grows linearly from 0 over this time from t = 0.
     pub ramp: f64,
+    /// `osc_peak_time` [s]: θ12_d − θ12_d0 = a(t) cos(2π (t − peak_time)/period).
+    pub peak_time: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -102,7 +108,8 @@ pub const TG_POLE_NAMES: [&str; 3] = ["tg_pole_x1", "tg_pole_z1", "tg_pole_theta
 
 impl ControllerConfig {
     /// Table I model, trajectory 0 at the origin, the report's grasp and oscillation
-    /// figures, and the default poles (`const`, for the FMU variable tables).
+    /// scenarios as read from its figures (the defaults of trajectories 1 and 2), and the
+    /// default poles (`const`, for the FMU variable tables).
     pub const fn nominal(elastic_joint: bool) -> Self {
         ControllerConfig {
             model: Params::nominal(elastic_joint),
@@ -113,13 +120,15 @@ impl ControllerConfig {
             known_object_mass: false,
             grasp_shape: GraspShape {
                 x_travel: 10.0,
-                z_amplitude: 0.25,
+                z_amplitude: 0.36,
+                z_after: -0.4,
                 theta12_amplitude: 0.5,
             },
             oscillation: Oscillation {
-                period: 0.255,
-                amplitude: 0.7,
+                period: OSC_PERIOD,
+                amplitude: 0.2,
                 ramp: 3.0,
+                peak_time: OSC_PEAK_TIME,
             },
             lc_poles: DEFAULT_LC_POLES,
             tg_poles: DEFAULT_TG_POLES,
@@ -144,11 +153,13 @@ impl ControllerConfig {
             ("m_o", self.m_o),
             ("grasp_x_travel", self.grasp_shape.x_travel),
             ("grasp_z_amplitude", self.grasp_shape.z_amplitude),
+            ("grasp_z_after", self.grasp_shape.z_after),
             (
                 "grasp_theta12_amplitude",
                 self.grasp_shape.theta12_amplitude,
             ),
             ("osc_amplitude", self.oscillation.amplitude),
+            ("osc_peak_time", self.oscillation.peak_time),
         ];
         for (name, value) in finite {
             if !value.is_finite() {

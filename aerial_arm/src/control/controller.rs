@@ -18,7 +18,7 @@ use super::config::{ControllerConfig, Trajectory};
 use super::dfl::{consistent_extension, linearizing_input};
 use super::gains::quadruple_pole;
 use super::hod::{Extension, output_derivatives, split_state};
-use super::reference::reference;
+use super::reference::{initial_tg_state, reference};
 use super::tg::{self, TgState, fourth_derivative};
 use super::zoh::{
     Extrapolation, History, Point, advance_double_integrator, direct_mean, integrator_mean,
@@ -119,19 +119,15 @@ impl Controller {
 
     /// Set the states for a run starting at `t0` from the measured state: the extension at
     /// the values consistent with the controller's model (hover at rest), the TG at the
-    /// desired start (trajectory 1: at r(t0)) with zero derivatives.
+    /// desired start with zero derivatives (trajectory 1: on its profile at t0).
     pub fn initialize(&mut self, t0: f64, meas: &[f64; 10], refs: &[f64; 3]) -> Result<(), String> {
         check_inputs(t0, meas, refs)?;
         let p = *self.model_at(t0);
         let (q, qd) = split_state(&p, meas);
         let ext = consistent_extension(&p, &q, &qd);
-        let start = match self.config.trajectory {
-            Trajectory::Grasp => reference(&self.config, t0, refs),
-            _ => self.config.desired_start,
-        };
         self.states = ControllerStates {
             ext,
-            tg: start.map(|y| [y, 0.0, 0.0, 0.0]),
+            tg: initial_tg_state(&self.config, t0),
         };
         self.history = History::default();
         self.warned = false;

@@ -14,7 +14,7 @@
 //!   [`Controller::with_zoh_compensation`]): a co-simulation plant holds the controller's
 //!   outputs over each step while the law is continuous, which alone would delay every input
 //!   by h/2 and leave a tracking error of first order in h on persistent motions (1.4 mm of
-//!   z1 in Case-R on the link oscillation at h = 0.1 ms). The controller instead outputs each
+//!   z1 in Case-R on a 0.7 rad link oscillation at h = 0.1 ms). The controller instead outputs each
 //!   input's mean over the coming step (taken as long as the last one) and advances its
 //!   integrators along ū extrapolated from the last three points; what remains is the
 //!   constant hold's own O(h²) position offset, (h²/12)·(input-driven acceleration): 3.6e-7
@@ -25,7 +25,9 @@
 //! Each output's error obeys e⁽⁴⁾ + k3 e⁽³⁾ + k2 ë + k1 ė + k0 e = 0 with all four poles at
 //! the configured value: x1 −5, z1 −10, θ12 −8 rad/s. Tuned in the report's realistic
 //! setting (nominal model vs Table II plant, 30 Hz positions and 500 Hz angles with noise,
-//! 1 ms control step, Table I limits, grasp with impact; `tests/tuning.rs`). Only the k0, k1
+//! 1 ms control step, Table I limits, grasp with impact; `tests/tuning.rs`; measured on the
+//! earlier grasp trajectory, fastest at t_g: the report's, now trajectory 1, keeps −5 stable
+//! with the limits enforced, see docs/reproduction.md). Only the k0, k1
 //! terms see the 30 Hz data — ÿ and y⁽³⁾ come from the fresh angles and the controller's own
 //! states — so the limit is the ±3 N m PVTOL torque, not the sampling: in the Case-R grasp
 //! with the mass known, x1 at −6 diverges through saturation while −5 keeps a margin. z1

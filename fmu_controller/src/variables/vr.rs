@@ -58,6 +58,9 @@ pub const TG_POLE_X1: u32 = 47;
 pub const TG_POLE_Z1: u32 = 48;
 pub const TG_POLE_THETA12: u32 = 49;
 pub const U_T_FLOOR: u32 = 50;
+// Reals added after the first release (appended, so earlier references keep their numbers).
+pub const GRASP_Z_AFTER: u32 = 51;
+pub const OSC_PEAK_TIME: u32 = 52;
 
 // Integers.
 pub const TRAJECTORY: u32 = 0;

@@ -32,8 +32,11 @@ pub const TG_POLE_X1: u32 = 44;
 // Reals: LQR weights (ten state deviations, then three input deviations).
 pub const LQR_MAX_STATE: u32 = 47;
 pub const LQR_MAX_INPUT: u32 = 57;
+// Reals added after the first release (appended, so earlier references keep their numbers).
+pub const GRASP_Z_AFTER: u32 = 60;
+pub const OSC_PEAK_TIME: u32 = 61;
 /// How many Reals are declared.
-pub const REALS: usize = 60;
+pub const REALS: usize = 62;
 
 // Booleans.
 pub const ELASTIC_JOINT: u32 = 0;

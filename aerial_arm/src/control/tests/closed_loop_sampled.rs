@@ -147,7 +147,7 @@ fn oscillation_residual_is_first_order_without_compensation() {
 
 /// With the compensation the residual is second order: halving h divides it by 4 (up to
 /// the O(h³) terms, ~ωh ≈ 0.5 % here). In Case-R the θ12 residual is the constant hold's
-/// limit, (h²/12)·|θ̈12| with |θ̈12| = a ω² for the desired amplitude a = 0.7 rad after the
+/// limit, (h²/12)·|θ̈12| with |θ̈12| = a ω² for the default desired amplitude a after the
 /// ramp (see `control::zoh`): within a few % of it, the rest being the higher orders and the
 /// coupling. At 0.1 ms everything is below the 1e-6; at the scenarios' 1 ms the
 /// residual is still far below the uncompensated one (measured ~350× in Case-R, ~24× in
@@ -170,7 +170,8 @@ fn oscillation_residual_is_second_order_with_compensation() {
         assert!((3.8..4.2).contains(&ratio), "ratio {ratio}");
         assert!(largest(fine) < 1e-6, "{fine:?}");
         if !elastic {
-            let limit = 1e-8 / 12.0 * 0.7 * omega * omega;
+            let a = ControllerConfig::nominal(false).oscillation.amplitude;
+            let limit = 1e-8 / 12.0 * a * omega * omega;
             assert!(
                 (fine[2] / limit - 1.0).abs() < 0.05,
                 "{} vs {limit}",

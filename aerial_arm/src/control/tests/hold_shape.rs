@@ -1,7 +1,7 @@
 //! What is left of the sampled-data error once the controller compensates the hold is the
 //! constant hold's own: a plant given the same step means as ramps tracks a thousand times
-//! better. The case is the hardest one measured: the full 0.7 rad link swing about
-//! θ12 = 0.4 rad, which needs the largest attitude torques.
+//! better. The case is the hardest one measured: a 0.7 rad link swing (3.5 × the report's
+//! 0.2 rad, the default) about θ12 = 0.4 rad, which needs the largest attitude torques.
 
 use super::sampled::{RampRk4, SampledPlant, SimpleRk4, run};
 use crate::control::{ControllerConfig, Trajectory};
@@ -27,6 +27,7 @@ fn residual(elastic: bool, plant: &mut impl SampledPlant) -> f64 {
     let mut cfg = ControllerConfig::nominal(elastic);
     cfg.trajectory = Trajectory::Oscillation;
     cfg.desired_start = [0.0, 0.0, 0.4];
+    cfg.oscillation.amplitude = 0.7;
     let rec = run(cfg, plant, H, 8.0, |_| [0.0; 3]);
     assert!(rec.failed.is_none(), "{:?}", rec.failed);
     (0..3)
