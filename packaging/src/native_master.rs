@@ -13,8 +13,9 @@ const LIB_TARGET: &str = "_cosim_master";
 /// `cargo build --release -p cosim_master_py`; returns the extension's `.so`.
 ///
 /// PyO3 builds for the interpreter named by PYO3_PYTHON: the caller's when it sets one
-/// (setup.py passes the interpreter pip runs), else the checkout's virtualenv when there is
-/// one, so that the checkout's builds agree and do not rebuild PyO3 for each other.
+/// (setup.py passes the interpreter pip runs), else the checkout's virtualenv's. Both name
+/// the interpreter by its real path (a virtualenv's `python` is a link to it), so that
+/// builds for virtualenvs of one interpreter agree and do not rebuild PyO3 for each other.
 pub fn build(workspace: &Path) -> Result<PathBuf, String> {
     let mut command = Command::new(cargo());
     command
@@ -26,9 +27,9 @@ pub fn build(workspace: &Path) -> Result<PathBuf, String> {
         .arg("--manifest-path")
         .arg(workspace.join("Cargo.toml"))
         .args(["-p", PACKAGE]);
-    let venv_python = workspace.join(".venv/bin/python");
-    if std::env::var_os("PYO3_PYTHON").is_none() && venv_python.is_file() {
-        command.env("PYO3_PYTHON", venv_python);
+    let venv_python = std::fs::canonicalize(workspace.join(".venv/bin/python"));
+    if let (None, Ok(python)) = (std::env::var_os("PYO3_PYTHON"), venv_python) {
+        command.env("PYO3_PYTHON", python);
     }
     let output = command
         .stderr(Stdio::inherit())
