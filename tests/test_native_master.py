@@ -141,10 +141,8 @@ def test_the_command_runs_a_study_with_either_backend(tmp_path):
                                backend, "--out", str(out)], capture_output=True, text=True,
                               cwd=tmp_path)
         assert done.returncode == 0, done.stderr[-3000:]
-        outputs[backend] = (out / "study_short" / "actual_tuned.csv").read_text() \
-            if (out / "study_short" / "actual_tuned.csv").exists() else \
-            sorted(p.read_text() for p in (out / "study_short").glob("*.csv"))
-    assert outputs["native"] == outputs["fmpy"]
+        outputs[backend] = {p.name: p.read_text() for p in (out / "study_short").glob("*.csv")}
+    assert outputs["native"] == outputs["fmpy"] and outputs["native"]
 
 
 def test_the_checkout_loads_the_extension_its_build_made():

@@ -30,7 +30,10 @@ from .scenario import find
 
 REPOSITORY = FMU_DIR.parents[1]
 TARGET_RATIO = 1.5
-_LINE = re.compile(r"^(plant|controller): .*?median\s+([\d.]+) ns/step")
+#: The benches' lines of one FMU step as the master drives it: the plant's set 3 / step /
+#: get 27, the controller's master order set 10 / get 6 / step.
+_LINE = re.compile(r"^(plant: set 3, step, get 27|controller: set 10, get 6, step);"
+                   r".*?median\s+([\d.]+) ns/step")
 
 
 def fmu_step_costs() -> dict[str, float]:
@@ -43,7 +46,7 @@ def fmu_step_costs() -> dict[str, float]:
     for line in done.stdout.splitlines():
         match = _LINE.match(line)
         if match:
-            found.setdefault(match[1], []).append(float(match[2]) * 1e-9)
+            found.setdefault(match[1].split(":")[0], []).append(float(match[2]) * 1e-9)
     if set(found) != {"plant", "controller"}:
         raise RuntimeError(f"cannot read the benches' output:\n{done.stdout[-2000:]}")
     return {name: statistics.mean(values) for name, values in found.items()}
