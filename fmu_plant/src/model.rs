@@ -133,7 +133,13 @@ impl FmuModel for PlantFmu {
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         let config = config_from(values);
-        let plant = Plant::new(config, start_time).map_err(ModelError)?;
+        let external = boolean(values, vr::EXTERNAL_JOINT);
+        let plant = if external {
+            Plant::with_external_joint(config, start_time)
+        } else {
+            Plant::new(config, start_time)
+        }
+        .map_err(ModelError)?;
         if let Some(omega) = config.joint_frequency() {
             // RK4 is accurate to ~1e-7 at ω h = 0.015 (the nominal ke = 50) and unstable
             // beyond ω h ≈ 2.8; warn well before the accuracy is gone.
@@ -155,7 +161,9 @@ impl FmuModel for PlantFmu {
             Severity::Event,
             format_args!(
                 "AerialArmPlant: {} from t = {start_time}, grasp {}, noise {}, sampling {}",
-                if config.params.elastic_joint {
+                if external {
+                    "external joint (torque from tau_joint)"
+                } else if config.params.elastic_joint {
                     "Case-E (elastic joint)"
                 } else {
                     "Case-R (rigid joint)"
@@ -187,7 +195,16 @@ impl FmuModel for PlantFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("do_step before initialization"))?;
         let was_grasped = plant.grasped();
-        let result = plant.step(t, h, inputs(values));
+        let result = if plant.external_joint() {
+            let u = [
+                real(values, vr::U_T),
+                real(values, vr::U_R),
+                real(values, vr::TAU_JOINT),
+            ];
+            plant.step_joint(t, h, u, real(values, vr::JOINT_STIFFNESS))
+        } else {
+            plant.step(t, h, inputs(values))
+        };
         // Even on failure the plant holds its last finite state: publish it.
         write_outputs(plant, values);
         result.map_err(ModelError)?;

@@ -10,7 +10,7 @@ use aerial_arm::plant::{DEFAULT_MAX_STEP, MAX_MAX_STEP, MAX_SENSOR_RATE, MIN_MAX
 use model_description::declare::{input, non_negative, output, param};
 use model_description::{ModelDescription, ModelInfo, Variable};
 
-static VARIABLES: [Variable; 77] = [
+static VARIABLES: [Variable; 80] = [
     input("u_t", vr::U_T, "N", "Thrust command"),
     input("u_r", vr::U_R, "N.m", "PVTOL torque command"),
     input(
@@ -383,6 +383,24 @@ static VARIABLES: [Variable; 77] = [
         .describe("The object is held (true from t_g on)"),
     Variable::integer_parameter("noise_seed", vr::NOISE_SEED, 0)
         .describe("Seed of the noise generator: same seed, same noise"),
+    input(
+        "tau_joint",
+        vr::TAU_JOINT,
+        "N.m",
+        "Joint torque on the link from an external device, reacted on the PVTOL \
+         (external_joint only; not limited by tau_max)",
+    ),
+    Variable::real_input("joint_stiffness", vr::JOINT_STIFFNESS, 0.0)
+        .unit("N.m/rad")
+        .min(0.0)
+        .describe(
+            "The device's stiffness at the step's start: tau_joint is extrapolated through it \
+             over the step (external_joint only; 0 holds it)",
+        ),
+    Variable::boolean_parameter("external_joint", vr::EXTERNAL_JOINT, false).describe(
+        "true: the joint torque is the tau_joint input (e.g. QbmoveVSA), tau is unused; \
+         needs elastic_joint = false",
+    ),
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -79,6 +79,9 @@ pub const THETA1_DOT_0: u32 = 66;
 pub const THETA12_DOT_0: u32 = 67;
 pub const THETA1M_DOT_0: u32 = 68;
 pub const INTEGRATION_STEP: u32 = 69;
+// Reals: the external joint's inputs.
+pub const TAU_JOINT: u32 = 70;
+pub const JOINT_STIFFNESS: u32 = 71;
 
 // Booleans.
 pub const ELASTIC_JOINT: u32 = 0;
@@ -87,6 +90,7 @@ pub const GRASP_ENABLED: u32 = 2;
 pub const NOISE_ENABLED: u32 = 3;
 pub const SAMPLING_ENABLED: u32 = 4;
 pub const GRASPED: u32 = 5;
+pub const EXTERNAL_JOINT: u32 = 6;
 
 // Integers.
 pub const NOISE_SEED: u32 = 0;
