@@ -5,7 +5,7 @@
 //! The bases between them turn every switch a dependency hides behind: rigid and elastic
 //! joint (θ1m is θ12 in Case-R), noise off and on, sampling on, a grasp pending, at the start
 //! and before it, commands inside and outside the actuator limits, an initial state off the
-//! origin with θ1m_0 ≠ θ12_0.
+//! origin with θ1m_0 ≠ θ12_0, the joint torque from an external device.
 
 use fmi_export::initial_dependencies::{base, check, observe, set};
 use fmu_plant::PlantFmu;
@@ -67,6 +67,16 @@ fn bases() -> Vec<fmi_export::Values> {
             reals(md, v, &OFF_ORIGIN);
             reals(md, v, &[("t_g", -1.0)]);
             flags(md, v, &[("elastic_joint", true), ("grasp_enabled", true)]);
+        }),
+        // The joint torque from an external device (Case-R only), noise on.
+        base::<PlantFmu>(|md, v| {
+            reals(md, v, &OFF_ORIGIN);
+            reals(
+                md,
+                v,
+                &[("tau", 1.0), ("tau_joint", 0.5), ("joint_stiffness", 3.0)],
+            );
+            flags(md, v, &[("external_joint", true), ("noise_enabled", true)]);
         }),
     ]
 }
