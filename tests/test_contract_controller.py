@@ -122,7 +122,7 @@ def test_an_fmi_error_carries_the_fmus_own_message(pd, isolate):
     with pytest.raises(FmuError, match=r"PDController: fmi2SetReal\(m1 = -0.5\) failed: "
                                        r"PD controller: mass/inertia \(vr 21\) = -0.5 must be "
                                        "positive"):
-        co_simulate(spec(m1=-0.5), PLANT_FMU, pd, isolate=isolate)
+        co_simulate(spec(m1=-0.5), PLANT_FMU, pd, isolate=isolate, backend="fmpy")
 
 
 def test_the_plants_message_too():
@@ -130,19 +130,21 @@ def test_the_plants_message_too():
     bad.plant["m1"] = -0.5
     with pytest.raises(FmuError, match=r"AerialArmPlant: fmi2SetReal\(m1 = -0.5\) failed: .*"
                                        "below its minimum"):
-        co_simulate(bad, PLANT_FMU, CONTROLLER_FMU)
+        co_simulate(bad, PLANT_FMU, CONTROLLER_FMU, backend="fmpy")
 
 
 def test_a_controller_failing_during_setup_leaks_no_instance(pd):
+    # The FMPy loop (backend="fmpy"), whose Fmu handle this is about; the library it loads
+    # is the one unpacked by aerialarm.fmu.
     _, directory = unpacked(pd)
     # The same library FMPy loads (dlopen returns the loaded copy); held open here, so its
     # instance count survives FMPy unloading it after each run.
     library = ctypes.CDLL(str(Path(directory) / "binaries" / "linux64" / "PDController.so"))
-    assert co_simulate(spec(), PLANT_FMU, pd, isolate=False).stable
+    assert co_simulate(spec(), PLANT_FMU, pd, isolate=False, backend="fmpy").stable
     assert library.pd_live_instances() == 0
     for _ in range(3):
         with pytest.raises(FmuError):
-            co_simulate(spec(J1=0.0), PLANT_FMU, pd, isolate=False)
+            co_simulate(spec(J1=0.0), PLANT_FMU, pd, isolate=False, backend="fmpy")
     assert library.pd_live_instances() == 0
 
 
