@@ -191,11 +191,14 @@ def _run(scenario, n, seed, bounds, labels, store, directory, plant_ref, plant_b
                 outcome.workers = len(dask_client.scheduler_info(n_workers=-1)["workers"])
                 _run_on_dask(dask_client, tasks, archives, retries, stored, failed, submitted,
                              upload_code)
-    except BaseException:
+    except BaseException as error:
         if bar:
             print(file=bar.stream)
-        print(f"{scenario.name}: stopped with {len(store.done)} runs stored in "
-              f"{store.runs_path}; run the same study again to resume", file=sys.stderr)
+        # Worth saying when there is something to resume: an interruption, or runs stored
+        # before the failure (not when e.g. the scheduler could not be reached at all).
+        if isinstance(error, KeyboardInterrupt) or outcome.executed:
+            print(f"{scenario.name}: stopped with {len(store.done)} runs stored in "
+                  f"{store.runs_path}; run the same study again to resume", file=sys.stderr)
         raise
     finally:
         ended = time.perf_counter()
