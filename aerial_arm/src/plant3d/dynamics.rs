@@ -207,10 +207,12 @@ pub fn accelerations(
         // The rotor is no coordinate of its own: a decoupled row, overwritten below.
         m[(7, 7)] = 1.0;
     }
-    let x = m
-        .cholesky()
-        .expect("the mass matrix of a physical parameter set is positive definite")
-        .solve(&rhs);
+    // Positive definite for every physical parameter set (validated) and finite state; a
+    // non-finite state (a diverged loop) yields NaN, which the simulator reports as an error.
+    let x = match m.cholesky() {
+        Some(c) => c.solve(&rhs),
+        None => nalgebra::SVector::<f64, 8>::repeat(f64::NAN),
+    };
     let alpha_acc = x[6];
     Accelerations {
         v_dot: [x[0], x[1], x[2]],
