@@ -79,7 +79,7 @@ def test_hover_controller_uses_the_object_mass_when_it_is_known():
 
 @pytest.mark.parametrize("name", ["grasp_case_r", "grasp_case_e"])
 def test_exact_linearization_tracks_the_fast_approach_to_the_grasp_more_closely(name):
-    # Before t_g the PVTOL accelerates to 4.4 m/s while it dives and swings the arm: far
+    # Before t_g the PVTOL accelerates to 4.2 m/s while it dives and swings the arm: far
     # from hover. The linear controller lags the desired x1 by its feedback alone; exact
     # linearization feeds the whole nonlinear dynamics forward.
     exact = {m["run"]: m for m in study(name, "exact").metrics}
@@ -94,7 +94,11 @@ def test_exact_linearization_follows_the_fast_link_oscillation():
     # follow it (its RMS error is a large fraction of the amplitude: a sinusoid missed
     # entirely has an RMS of 0.71 of its amplitude); exact linearization does.
     exact_study = study("oscillation_case_r", "exact")
-    amplitude = exact_study.scenario.controller["osc_amplitude"]
+    # The study leaves the amplitude at the controller's default (the report's 0.2 rad).
+    from fmpy import read_model_description
+
+    amplitude = float(next(v.start for v in read_model_description(str(CONTROLLER_FMU))
+                           .modelVariables if v.name == "osc_amplitude"))
     exact = {m["run"]: m for m in exact_study.metrics}
     hover = {m["run"]: m for m in study("oscillation_case_r", "hover").metrics}
     for run in ("nominal limits off", "actual limits off"):

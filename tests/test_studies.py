@@ -21,9 +21,14 @@ from aerialarm.hosts import HOVER_CONTROLLER_FMU
 from aerialarm.figures import study_figure
 from aerialarm.metrics import json_table, markdown_table
 from aerialarm.runner import identify_period, run_all, run_scenario
-from aerialarm.scenario import ScenarioError, find, load, parse
+from aerialarm.scenario import Deviations, ScenarioError, find, load, parse
 
 SEEDS = (1, 2, 3)
+
+#: A deviation pattern other than the scenarios' own (Table II's magnitudes, every sign and
+#: offset direction flipped): a finding must not hinge on which way the model is wrong.
+OTHER_DEVIATIONS = Deviations(masses=-0.02, inertias=-0.10, d2=(0.01, 0.0), dG=(0.01, 0.0),
+                              ke=-0.05)
 
 
 @pytest.fixture(scope="session")
@@ -31,14 +36,26 @@ def study(plant_fmu, controller_fmu):
     """study(name, seed) -> StudyResult, each run once per session."""
     cache = {}
 
-    def get(name: str, seed: int = 1):
-        if (name, seed) not in cache:
+    def get(name: str, seed: int = 1, deviations: Deviations | None = None):
+        key = (name, seed, repr(deviations))
+        if key not in cache:
             scenario = dataclasses.replace(find(name), seed=seed)
-            cache[name, seed] = run_scenario(scenario, plant_fmu=plant_fmu,
-                                             controller_fmu=controller_fmu)
-        return cache[name, seed]
+            if deviations is not None:
+                scenario = dataclasses.replace(scenario, deviations=deviations)
+            cache[key] = run_scenario(scenario, plant_fmu=plant_fmu,
+                                      controller_fmu=controller_fmu)
+        return cache[key]
 
     return get
+
+
+def controller_default(controller_fmu, name: str) -> float:
+    """The start value the controller FMU declares for a parameter: trajectories 1 and 2
+    are the report's by default, so the studies do not set them."""
+    from fmpy import read_model_description
+
+    variables = read_model_description(str(controller_fmu)).modelVariables
+    return float(next(v.start for v in variables if v.name == name))
 
 
 def metrics(study_result, label: str) -> dict:
@@ -52,24 +69,38 @@ def after(run, start: float, name: str) -> np.ndarray:
 
 # --- Link-velocity amplification, Case-E (Fig. 6) ----------------------------------------
 
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_e_holds_the_position_within_a_centimetre(study, seed):
+def test_oscillation_case_e_holds_the_position_about_a_centimetre(study, seed, deviations):
     # "A good position tracking performance, with less than 1 cm of maximum error" after the
-    # transient (split at 1 s). Measured: x1 ≤ 2.8 mm, z1 ≤ 7.7 mm (of which ~3 mm is the
-    # steady offset of the 2 % heavier plant, the rest the 30 Hz position noise).
-    m = metrics(study("oscillation_case_e", seed), "actual limits on")
-    assert m["verdict"] == "stable", m
-    assert m["x1_peak_error_after"] < 0.01, m
-    assert m["z1_peak_error_after"] < 0.01, m
+    # transient (split at 1 s), with the link swinging the report's 0.2 rad and the torques
+    # saturated. z1 is within 1 cm (~3 mm of it the steady offset of the mass error, the
+    # rest the 30 Hz position noise); x1 is disturbed by the saturated u_r: measured
+    # 0.7-1.6 cm over the seeds and both deviation patterns, asserted 2 cm (README lists it).
+    s = study("oscillation_case_e", seed, deviations)
+    for m in s.metrics:
+        assert m["verdict"] == "stable", m
+        assert m["z1_peak_error_after"] < 0.01, m
+        assert m["x1_peak_error_after"] < 0.02, m
+    # The Fig. 6 insets: x1 and z1 within ±1 cm over 2.5-3 s.
+    for run in s.runs:
+        for output in ("x1", "z1"):
+            t, v = run.signals["time"], run.signals[output]
+            window = v[(t >= 2.5) & (t <= 3.0)]
+            assert np.max(np.abs(window)) < 0.01, (run.spec.label, output)
 
 
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_e_amplifies_the_link_velocity_more_than_five_times(study, seed):
-    s = study("oscillation_case_e", seed)
+def test_oscillation_case_e_amplifies_the_link_velocity_more_than_five_times(
+        study, seed, deviations, controller_fmu):
+    s = study("oscillation_case_e", seed, deviations)
     m = metrics(s, "actual limits on")
-    assert m["velocity_ratio"] > 5.0, m  # measured 6.8-6.9
-    # And it is the link that is fast: it reaches the desired velocity amplitude A ω.
-    amplitude = s.scenario.controller["osc_amplitude"]
+    assert m["velocity_ratio"] > 5.0, m  # measured 5.96-6.54 (Table II), 5.32-5.77 (other)
+    # And it is the link that is fast: it reaches the desired velocity amplitude A ω, with
+    # the report's A = 0.2 rad the controller's default.
+    amplitude = controller_default(controller_fmu, "osc_amplitude")
+    assert amplitude == pytest.approx(0.2)
     omega = 2 * math.pi / s.identified_period
     peak = np.max(np.abs(after(s.run("actual limits on"), 3.0, "theta12_dot")))
     assert peak > 0.9 * amplitude * omega, (peak, amplitude * omega)
@@ -83,23 +114,26 @@ def test_oscillation_case_e_applies_torques_within_the_limits(study, seed):
     sig = run.signals
     assert np.max(np.abs(sig["u_r_applied"])) <= s.limits["u_r_max"] + 1e-12
     assert np.max(np.abs(sig["tau_applied"])) <= s.limits["tau_max"] + 1e-12
-    # Not by brute clipping: the controller's demand sits on a limit under 1 % of the time
-    # (measured 0.06-0.2 %, noise peaks of u_r), and its peak τ stays below τ_max.
+    # "The PVTOL and motor torques are saturated in order to simulate the physical
+    # limits": at 0.2 rad the demand exceeds them (a bound of the model, not of the
+    # controller: u_r − τ = J1 θ̈1 − dGx u_t), and the loop stays stable on them.
     m = metrics(s, "actual limits on")
-    assert m["fraction_at_limit"] < 0.01, m
-    assert m["tau_peak"] < s.limits["tau_max"], m
+    assert m["verdict"] == "stable", m
+    assert m["fraction_at_limit"] > 0.0, m
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_e_tracks_theta12_within_a_fifth_of_its_amplitude(study, seed):
+def test_oscillation_case_e_tracks_theta12_within_half_its_amplitude(study, seed,
+                                                                     controller_fmu):
     s = study("oscillation_case_e", seed)
-    amplitude = s.scenario.controller["osc_amplitude"]
+    amplitude = controller_default(controller_fmu, "osc_amplitude")
     m = metrics(s, "actual limits on")
-    assert m["theta12_peak_error_after"] < 0.2 * amplitude, m  # measured 0.013 = 0.1 A
+    # Measured 0.086 rad = 0.43 A: the saturated torques cost θ12 tracking.
+    assert m["theta12_peak_error_after"] < 0.5 * amplitude, m
     # Bounded, not slowly growing: the last second's error is no larger than the bound.
     run = s.run("actual limits on")
     error = after(run, 4.0, "theta12_d") - after(run, 4.0, "theta12")
-    assert np.max(np.abs(error)) < 0.2 * amplitude
+    assert np.max(np.abs(error)) < 0.5 * amplitude
 
 
 def test_the_runner_identifies_the_free_swing_period_as_the_report(study, plant_fmu):
@@ -114,34 +148,45 @@ def test_the_runner_identifies_the_free_swing_period_as_the_report(study, plant_
 # --- Link-velocity amplification, Case-R (Fig. 5) ----------------------------------------
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_r_without_limits_tracks_as_well_as_case_e(study, seed):
-    # The same desired θ12 and the same LC poles: both error dynamics are the same designed
-    # ODE, driven by the same sensor noise, so "at least as well" holds to within the noise
-    # realization's imprint on a peak (measured differences ≤ 0.1 mm, ≤ 0.4 mrad): 10 %.
+def test_oscillation_case_r_without_limits_tracks_better_than_case_e(study, seed):
+    # "Here the tracking performance is even better than Case-E": Case-E's saturated
+    # torques cost it x1 and θ12 (measured rigid/elastic 0.2-0.3); z1, which costs no
+    # torque, is the same designed error ODE under the same noise in both (within 10 %).
     rigid = metrics(study("oscillation_case_r", seed), "actual limits off")
     elastic = metrics(study("oscillation_case_e", seed), "actual limits on")
     assert rigid["verdict"] == "stable", rigid
-    for output in ("x1", "z1", "theta12"):
+    for output in ("x1", "theta12"):
         key = f"{output}_peak_error_after"
-        assert rigid[key] <= 1.1 * elastic[key], (output, rigid[key], elastic[key])
+        assert rigid[key] < 0.6 * elastic[key], (output, rigid[key], elastic[key])
+    key = "z1_peak_error_after"
+    assert rigid[key] <= 1.1 * elastic[key], (rigid[key], elastic[key])
 
 
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_r_needs_torques_far_beyond_the_limits(study, seed):
-    s = study("oscillation_case_r", seed)
+def test_oscillation_case_r_needs_torques_far_beyond_the_limits(study, seed, deviations):
+    s = study("oscillation_case_r", seed, deviations)
     m = metrics(s, "actual limits off")
-    # Measured: u_r 38 N.m (12.7 × 3), τ 31.5 N.m (6.3 × 5). The report's Fig. 5 shows
-    # 67 × and 30 × at its larger amplitude; here the amplitude is the one Case-E can fly
-    # within its limits, and τ needed scales with it (docs/reproduction.md).
+    # Measured: u_r 56-65 N.m (~20 × 3), τ 47-54 N.m (~10 × 5), both deviation patterns.
     assert m["u_r_peak"] > 10 * s.limits["u_r_max"], m
     assert m["tau_peak"] > 5 * s.limits["tau_max"], m
-    elastic = metrics(study("oscillation_case_e", seed), "actual limits on")
-    assert m["u_r_peak"] > 8 * elastic["u_r_peak"] and m["tau_peak"] > 5 * elastic["tau_peak"]
+    elastic = metrics(study("oscillation_case_e", seed, deviations), "actual limits on")
+    assert m["u_r_peak"] > 5 * elastic["u_r_peak"] and m["tau_peak"] > 4 * elastic["tau_peak"]
+    # Fig. 5's torque insets, u_r 62-63.5 and τ 51-54 N.m at the peaks once the amplitude is
+    # reached: the nominal run's peaks after the ramp, within 5 % of those ranges, with the
+    # report's deviations (the torque scales with the flown inertias: with the other
+    # pattern, 10 % lighter, u_r is 55.5 N.m).
+    run = s.run("nominal limits off")
+    for name, lo, hi in (("u_r", 62.0, 63.5), ("tau", 51.0, 54.0)) if deviations is None else ():
+        peak = np.max(np.abs(after(run, 3.0, name)))
+        assert 0.95 * lo < peak < 1.05 * hi, (name, peak)
 
 
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_oscillation_case_r_with_limits_is_reported_unstable_cleanly(study, seed, tmp_path):
-    s = study("oscillation_case_r", seed)
+def test_oscillation_case_r_with_limits_is_reported_unstable_cleanly(study, seed, deviations,
+                                                                     tmp_path):
+    s = study("oscillation_case_r", seed, deviations)
     for label in ("nominal limits on", "actual limits on"):
         run = s.run(label)
         assert run.verdict.startswith("unstable"), run.verdict
@@ -163,12 +208,16 @@ def test_oscillation_case_r_with_limits_is_reported_unstable_cleanly(study, seed
 
 # --- Aerial grasping, Case-R (Fig. 3) ----------------------------------------------------
 
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_grasp_case_r_unknown_mass_deviates_more_on_every_flat_output(study, seed):
-    s = study("grasp_case_r", seed)
+def test_grasp_case_r_unknown_mass_deviates_more_on_every_flat_output(study, seed,
+                                                                       deviations):
+    s = study("grasp_case_r", seed, deviations)
+    assert all(m["verdict"] == "stable" for m in s.metrics), s.metrics
     known, unknown = metrics(s, "actual k.m."), metrics(s, "actual u.m.")
-    # Measured (k.m. → u.m.): x1 4.2 → 4.9 cm, z1 3.1 → 21.9 cm, θ12 0.090 → 0.165 rad. The
-    # x1 gap (7 mm) is systematic: seeds move either peak by ≤ 2 mm.
+    # Measured (k.m. → u.m.): x1 10.4-10.6 → 10.9-11.1 cm, z1 2.7-3.0 → 22.3 cm, θ12 0.120
+    # → 0.191 rad (Table II); 22.3 → 22.4-22.5 cm, 2.7 → 19.6 cm, 0.128 → 0.187 rad (the
+    # other pattern: both runs share the noise before t_g, so the x1 gap is systematic).
     for output in ("x1", "z1", "theta12"):
         key = f"{output}_peak_error_after"
         assert unknown[key] > known[key], (output, known[key], unknown[key])
@@ -182,9 +231,15 @@ def test_grasp_case_r_runs_stay_bounded_and_recover(study, seed):
         error = {o: after(run, 8.0, f"{o}_d") - after(run, 8.0, o)
                  for o in ("x1", "z1", "theta12")}
         # Back on the path and at rest for the last two seconds: x1 within 2 cm (the 30 Hz
-        # noise is 1 cm 3σ), θ12 within 0.02 rad.
+        # noise is 1 cm 3σ); θ12 within 0.02 rad when the mass is known. Unknown, the
+        # object's torque m_o g L sin θ12 on the 0.5 rad plateau is unmodelled and the LC,
+        # without integral action, leaves θ12 a steady offset (measured 0.14 rad): steady,
+        # not drifting.
         assert np.max(np.abs(error["x1"])) < 0.02, run.spec.label
-        assert np.max(np.abs(error["theta12"])) < 0.02, run.spec.label
+        if run.spec.controller.get("known_object_mass", False):
+            assert np.max(np.abs(error["theta12"])) < 0.02, run.spec.label
+        else:
+            assert np.ptp(error["theta12"]) < 0.02, run.spec.label
         # z1 settles where an LC without integral action must: 6 δ / λ² from its
         # reference, δ = g (m_real / m_model − 1) the unmodelled weight per model mass.
         believed = sum(run.spec.controller[k] for k in ("m1", "mm", "m2"))
@@ -195,6 +250,34 @@ def test_grasp_case_r_runs_stay_bounded_and_recover(study, seed):
         offset = 6 * 9.81 * (real / believed - 1) / lam**2
         # Sign: heavier than believed, the plant sags (+z is down), so z1_d − z1 < 0.
         assert np.mean(error["z1"]) == pytest.approx(-offset, abs=0.1 * abs(offset) + 0.005)
+
+
+@pytest.mark.parametrize("deviations", [None, OTHER_DEVIATIONS], ids=["table2", "other"])
+def test_grasp_case_r_flies_the_reports_trajectory_through_fig_3s_insets(study, deviations):
+    s = study("grasp_case_r", 1, deviations)
+    for run in s.runs:
+        assert run.verdict == "stable", (run.spec.label, run.verdict)
+        t, sig = run.signals["time"], run.signals
+
+        def window(name, t0, t1):
+            return sig[name][(t >= t0) & (t <= t1)]
+        # The desired path is the report's: x1_d 7.40 m at t_g and 9.84 m at 5 s, through
+        # both x1 insets (their ticks, not their edges: 7.4-8 m over 2.63-2.95 s, where x1_d
+        # is 7.29-8.05 m; 9.5-9.9 m over 4.5-5.5 s, 9.70-9.92 m), z1_d passing 0.36 m just
+        # after t_g, θ12_d on its 0.5 rad plateau through the catch.
+        at = lambda name, when: float(np.interp(when, t, sig[name]))  # noqa: E731
+        assert at("x1_d", 2.67) == pytest.approx(7.40, abs=0.01)
+        assert at("x1_d", 5.0) == pytest.approx(9.84, abs=0.01)
+        assert 7.25 < window("x1_d", 2.63, 2.95).min() and window("x1_d", 2.63, 2.95).max() < 8.1
+        assert 9.5 < window("x1_d", 4.5, 5.5).min() and window("x1_d", 4.5, 5.5).max() < 9.95
+        z = window("z1_d", 2.62, 3.3)
+        assert abs(z.max() - 0.36) < 0.002 and z.min() < 0.3
+        assert np.all(np.abs(window("theta12_d", 2.5, 2.7) - 0.5) < 1e-3)
+        # And the vehicle with it: x1 within 15 cm of the inset band (the 30 Hz positions
+        # lag 7 cm at 2.6 m/s), θ12 within Fig. 3's 0.4-0.5 rad inset less the impact dip.
+        x = window("x1", 2.63, 2.95)
+        assert 7.15 < x.min() and x.max() < 8.15, run.spec.label
+        assert window("theta12", 2.5, 3.5).min() > 0.25, run.spec.label
 
 
 # --- Aerial grasping, Case-E (Fig. 4 and the ke = 50 remark) ------------------------------
@@ -239,13 +322,16 @@ def test_grasp_case_e_with_ke_50_grasps_with_the_limits_enforced(study, seed):
         assert np.max(np.abs(sig["u_r_applied"])) <= s.limits["u_r_max"] + 1e-12
         assert np.max(np.abs(sig["tau_applied"])) <= s.limits["tau_max"] + 1e-12
         m = metrics(s, label)
-        # The grasp holds: position within 12 cm / 5 cm after the catch (measured 8.7 / 3.8),
+        # The grasp holds: position within 15 cm / 6 cm after the catch (measured 12.5 / 4.5),
         # and back on the path, link hanging, for the last two seconds.
-        assert m["x1_peak_error_after"] < 0.12 and m["z1_peak_error_after"] < 0.05, m
-        for output, bound in (("x1", 0.02), ("theta12", 0.02)):
+        assert m["x1_peak_error_after"] < 0.15 and m["z1_peak_error_after"] < 0.06, m
+        # θ12 holds the object on its 0.5 rad plateau through the spring, whose stiffness the
+        # actual run's model has 5 % wrong: a steady offset (measured 0.056-0.061 rad).
+        for output, bound in (("x1", 0.02), ("theta12", 0.08)):
             error = after(run, 8.0, f"{output}_d") - after(run, 8.0, output)
             assert np.max(np.abs(error)) < bound, (label, output)
-    # "A less performant tracking of θ12" than the rigid arm (measured 0.32 vs 0.09 rad).
+            assert np.ptp(error) < 0.03, (label, output)
+    # "A less performant tracking of θ12" than the rigid arm (measured 0.70 vs 0.12 rad).
     assert metrics(s, "actual ke=50")["theta12_peak_error_after"] > \
         2 * rigid["theta12_peak_error_after"]
     # The stiffness is what makes it possible: under the same limits ke = 8 diverges.
@@ -341,6 +427,13 @@ def test_the_main_command_writes_figure_csv_and_tables(plant_fmu, controller_fmu
         "nominal limits on", "actual limits on"}
     text = (tmp_path / "metrics.md").read_text()
     assert "## oscillation_case_e" in text and "actual limits on | stable" in text
+    # The report-vs-ours table, for the studies run: every row names the report's value,
+    # ours and whether ours is inside; the claims of Fig. 6 are among them.
+    rows = json.loads((tmp_path / "report_table.json").read_text())
+    assert rows and all({"figure", "item", "report", "ours", "inside"} <= set(r) for r in rows)
+    claims = {r["item"]: r for r in rows if r["figure"] == "Fig. 6"}
+    assert claims["link velocity / motor velocity"]["inside"] is True
+    assert "| Fig. 6 |" in (tmp_path / "report_table.md").read_text()
 
 
 def test_the_studies_tuning_is_left_out_for_a_controller_without_those_gains(plant_fmu):

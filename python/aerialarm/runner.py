@@ -192,6 +192,13 @@ def run_all(names: list, out: Path, *, plant_fmu=PLANT_FMU,
                   "written", file=sys.stderr)
         studies.append(study)
         write_metrics(studies, out, controller_fmu)
+    if studies:
+        from . import report_table
+
+        # The report's own identification (Table I's arm) for the table's period row.
+        report_table.write(studies, out, identify_period(plant_fmu))
+        print(f"wrote {out / 'report_table.md'} (the report's numbers against ours)",
+              file=sys.stderr)
     print(f"wrote {out / 'metrics.md'}, {out / 'metrics.json'}, figures and CSV "
           f"in {wallclock.perf_counter() - started:.0f} s", file=sys.stderr)
     if failures:
