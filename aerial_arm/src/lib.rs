@@ -9,6 +9,7 @@
 pub mod control;
 pub mod dynamics;
 pub mod params;
+pub mod plane_b;
 pub mod plant;
 pub mod plant3d;
 pub mod qbmove;
