@@ -141,7 +141,7 @@ def co_simulate(spec, plant_fmu, controller_fmu):
             DIVERGED_ATTITUDE)
     except module.FmiError as error:
         raise FmuError(*error.args) from None
-    model = describe(controller_fmu).modelName
+    model = describe(controller_fmu).modelName if skipped else ""
     messages = [f"{model} does not declare {k}: the scenario's value is not applied"
                 for k in skipped]
     messages += plant_messages + controller_messages
