@@ -278,10 +278,7 @@ def external_scheduler(tmp_path):
         processes.append(subprocess.Popen(
             [sys.executable, "-c", hide, "--scheduler-file", address_file, "--nthreads", "1",
              "--no-nanny", "--no-dashboard"],
-            # Uploaded code is pure Python (a zip cannot carry the compiled native master),
-            # so this worker runs the FMPy loop, whose rows are the same.
-            **{**common, "env": {**env, CACHE_ENV: str(tmp_path / "worker_cache"),
-                                 "AERIALARM_BACKEND": "fmpy"}}))
+            **{**common, "env": {**env, CACHE_ENV: str(tmp_path / "worker_cache")}}))
         with Client(scheduler_file=str(address_file), timeout=60) as c:
             c.wait_for_workers(1, timeout=60)
             address = c.scheduler.address

@@ -83,9 +83,10 @@ def row_checker(base_seed: int, bounds: Bounds, labels: list[str]):
     return check
 
 
-def run_on_worker(task: RunTask, plant: FmuRef, controller: FmuRef) -> dict:
+def run_on_worker(task: RunTask, plant: FmuRef, controller: FmuRef,
+                  backend: str | None = None) -> dict:
     """The Dask task: one run, on the worker's staged copies of the FMUs."""
-    return run_task(task, plant.staged_path(), controller.staged_path())
+    return run_task(task, plant.staged_path(), controller.staged_path(), backend=backend)
 
 
 def local_cluster(workers: int | None = None, **options):
@@ -266,7 +267,10 @@ def _run_on_dask(client, tasks: list[RunTask], archives: dict, retries: int, sto
         raise
     submitted()
     token = uuid.uuid4().hex[:8]  # keys unique to this call: a resumed study resubmits
-    futures = {client.submit(run_on_worker, task, plant_ref, controller_ref,
+    # Uploaded code is pure Python (a zip on sys.path cannot hold the compiled master), so
+    # such workers run the FMPy loop, whose rows are the same; others use their default.
+    backend = "fmpy" if upload_code else None
+    futures = {client.submit(run_on_worker, task, plant_ref, controller_ref, backend,
                              key=f"{task.dask_key}-{token}", retries=retries): task
                for task in tasks}
     try:

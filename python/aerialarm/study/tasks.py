@@ -117,7 +117,8 @@ def within_limits(signals: dict, limits: dict) -> bool:
                 and np.all(np.abs(tau) <= limits["tau_max"]))
 
 
-def run_task(task: RunTask, plant_fmu: Path | str, controller_fmu: Path | str) -> dict:
+def run_task(task: RunTask, plant_fmu: Path | str, controller_fmu: Path | str, *,
+             backend: str | None = None) -> dict:
     """Runs one task and returns its row: the draw, the outcome and the runner's metrics."""
     spec = task.spec
     # Every row has the same columns: NaN when the period is the scenario's own.
@@ -127,7 +128,7 @@ def run_task(task: RunTask, plant_fmu: Path | str, controller_fmu: Path | str) -
         period = _identified(str(plant_fmu), tuple(sorted(task.identify.items())))
         spec = replace(spec, controller={**spec.controller, "osc_period": period})
         row["osc_period"] = period
-    result = co_simulate(spec, plant_fmu, controller_fmu)
+    result = co_simulate(spec, plant_fmu, controller_fmu, backend=backend)
     within = within_limits(result.signals, task.limits)
     row.update(success=result.stable and within, within_limits=within,
                limits_enforced=bool(task.limits["enabled"]))
