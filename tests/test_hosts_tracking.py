@@ -34,16 +34,16 @@ def test_every_host_runs_the_whole_study_and_records_every_signal(system, host):
 @pytest.mark.parametrize("host", HOSTS)
 def test_the_grasp_is_tracked_in_every_host(system, host):
     m = metrics(system, host)
-    # "Tracks": within 5 % of the 10 m travel along x, 10 cm in z (the dive is 0.5 m) and
-    # half the 0.5 rad arm swing, after the catch; the pre-grasp z1 error is the 0.25 m by
-    # which the desired start lies above the plant's start, by design.
+    # "Tracks": within 5 % of the 10 m travel along x, 10 cm in z (the dive is 0.36 m, the
+    # rise 0.76 m) and half the 0.5 rad arm swing, after the catch.
     assert m["x1_peak_error_after"] < 0.5, m
     assert m["z1_peak_error_after"] < 0.1, m
     assert m["theta12_peak_error_after"] < 0.25, m
     assert m["x1_rms_error_after"] < 0.2, m
-    # And it ends where it should: at rest at the end of the travel, link hanging.
+    # And it ends where it should: at rest at the end of the travel, the link on the
+    # trajectory's 0.5 rad plateau.
     s = run(system, host).signals
-    assert abs(s["x1"][-1] - 10.0) < 0.05 and abs(s["theta12"][-1]) < 0.05
+    assert abs(s["x1"][-1] - 10.0) < 0.05 and abs(s["theta12"][-1] - 0.5) < 0.05
 
 
 @pytest.mark.parametrize("system", SYSTEMS)
