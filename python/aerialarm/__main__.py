@@ -1,6 +1,7 @@
 """The `aerialarm` command (also `python -m aerialarm`): `aerialarm run [NAME ...]`,
 `aerialarm list`, `aerialarm check FILE`, `aerialarm byoc CONTROLLER.fmu`,
-`aerialarm study SCENARIO -n N` (Monte Carlo on Dask).
+`aerialarm study SCENARIO -n N` (Monte Carlo on Dask), `aerialarm identify` (the joint's
+stiffness and damping from a free swing, docs/qbmove.md).
 
 `--fmu-dir DIR`, anywhere on the line, reads the FMUs from DIR (as AERIALARM_FMU_DIR does).
 """
@@ -59,6 +60,10 @@ def main(argv: list[str] | None = None) -> int:
     study = sub.add_parser("study", help="Monte Carlo study on Dask (see docs/studies.md)",
                            add_help=False)
     study.add_argument("rest", nargs=argparse.REMAINDER)
+    identify = sub.add_parser("identify", help="fit the joint's linear stiffness and damping "
+                                               "from a free swing (docs/qbmove.md)",
+                              add_help=False)
+    identify.add_argument("rest", nargs=argparse.REMAINDER)
     check = sub.add_parser("check", help="validate scenario files")
     check.add_argument("files", nargs="+", type=Path)
     args, extra = parser.parse_known_args(argv)
@@ -66,6 +71,10 @@ def main(argv: list[str] | None = None) -> int:
         from .hosts.byoc import main as byoc_main
 
         return byoc_main(args.rest + extra)
+    if args.command == "identify":
+        from .identify import main as identify_main
+
+        return identify_main(args.rest + extra)
     if args.command == "study":
         from .study.cli import main as study_main
 
