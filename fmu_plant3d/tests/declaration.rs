@@ -15,7 +15,11 @@ fn declaration_is_valid_fmi() {
     assert_eq!(md.info.model_identifier, "AerialArm3DPlant");
 }
 
-/// Every variable of the planar plant exists here with the same type, causality,
+/// The planar plant's coupling to an external joint device (QbmoveVSA): not in the 3D plant
+/// yet (the VSA on the 3D plant is the next issue's).
+const EXTERNAL_JOINT: [&str; 3] = ["external_joint", "tau_joint", "joint_stiffness"];
+
+/// Every variable of the planar plant (but the external-joint coupling) exists here with the same type, causality,
 /// variability, unit and start value: a controller or a scenario written for the planar
 /// plant sets and reads the 3D plant by the same names and gets the same meaning.
 #[test]
@@ -27,6 +31,9 @@ fn every_planar_plant_variable_is_declared_alike() {
         Values::from_start_values(full),
     );
     for p in planar.variables {
+        if EXTERNAL_JOINT.contains(&p.name) {
+            continue;
+        }
         let f = full
             .by_name(p.name)
             .unwrap_or_else(|| panic!("{} missing", p.name));

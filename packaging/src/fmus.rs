@@ -36,6 +36,11 @@ pub const FMUS: &[Fmu] = &[
         model_identifier: "AerialArm3DPlant",
     },
     Fmu {
+        package: "fmu_plane_b",
+        describe_bin: "plane_b_hover_controller_describe",
+        model_identifier: "PlaneBHoverController",
+    },
+    Fmu {
         package: "fmu_qbmove",
         describe_bin: "qbmove_vsa_describe",
         model_identifier: "QbmoveVSA",

@@ -9,6 +9,7 @@
 mod check;
 mod ssd;
 mod study;
+mod system3d;
 
 #[cfg(test)]
 mod tests;
@@ -77,8 +78,9 @@ pub fn systems(fmu_archives: &[Archive]) -> Result<Vec<Archive>, String> {
     let dir = dir.ok_or("no FMU archives to build the system files from")?;
     SYSTEMS
         .iter()
-        .map(|s| {
-            let system = s.system();
+        .map(|s| (s.file_name(), s.system()))
+        .chain([(format!("{}.ssp", system3d::NAME), system3d::aerial_arm_3d())])
+        .map(|(file_name, system)| {
             check::check(&system, &variables)?;
             let mut entries = vec![Entry {
                 name: "SystemStructure.ssd".to_string(),
@@ -93,7 +95,7 @@ pub fn systems(fmu_archives: &[Archive]) -> Result<Vec<Archive>, String> {
                 });
             }
             let names = entries.iter().map(|e| e.name.clone()).collect();
-            Ok((dir.join(s.file_name()), names, zip_bytes(entries)?))
+            Ok((dir.join(file_name), names, zip_bytes(entries)?))
         })
         .collect()
 }
