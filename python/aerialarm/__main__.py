@@ -74,7 +74,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "identify":
         from .identify import main as identify_main
 
-        return identify_main(args.rest + extra)
+        # Its own options, in the order given (argparse splits them between REMAINDER
+        # and the unknown ones otherwise).
+        return identify_main(argv[argv.index("identify") + 1:])
     if args.command == "study":
         from .study.cli import main as study_main
 
