@@ -45,6 +45,11 @@ pub const FMUS: &[Fmu] = &[
         describe_bin: "qbmove_vsa_describe",
         model_identifier: "QbmoveVSA",
     },
+    Fmu {
+        package: "fmu_bridge",
+        describe_bin: "torque_bridge_describe",
+        model_identifier: "TorqueToPositionBridge",
+    },
 ];
 
 impl Fmu {

@@ -13,18 +13,24 @@
 //! * [`params`] — the device's parameters with their published defaults;
 //! * [`command`] — the three ways of commanding it and the firmware's map to motor
 //!   references;
+//! * [`bridge`] — the torque-to-position bridge: the controller's τ to the device's
+//!   commands, by feedback linearization with the identified model;
 //! * [`device`] — the motors' dynamics, integrated one communication step at a time, and
 //!   the 500 Hz position measurements.
 
+pub mod bridge;
 pub mod command;
 pub mod device;
 pub mod params;
 pub mod spring;
 
+pub use bridge::{Bridge, BridgeParams, Shaft};
 pub use command::Command;
 pub use device::Qbmove;
 pub use params::QbmoveParams;
 pub use spring::Springs;
 
+#[cfg(test)]
+mod bridge_tests;
 #[cfg(test)]
 mod tests;
