@@ -70,8 +70,9 @@ mod tests {
     #[test]
     fn every_study_tracks_its_reference() {
         // The benchmarks must time a working loop, not a diverged one. By 10 s the grasp
-        // reference has come to rest (x1 = x_travel, z1 = z1_d0 − Z, θ12 = 0), seconds after
-        // its last change, so the plant must be there; 0.3 m and 0.2 rad allow for noise,
+        // reference has come to rest (x1 = x_travel, z1 = z1_d0 + z_after, θ12 on its
+        // plateau), seconds after its last change, so the plant must be there (the
+        // reference is then the profile itself); 0.3 m and 0.2 rad allow for noise,
         // sampling and the grasp transient and are far below any diverged run.
         assert_eq!(STEPS as f64 * STEP, DURATION);
         for study in Study::ALL {
