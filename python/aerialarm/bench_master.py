@@ -69,10 +69,11 @@ def build_pass_through() -> dict[str, Path]:
 
 
 def run_study(specs, plant_fmu: Path, controller_fmu: Path) -> tuple[float, list[int]]:
-    """Wall time [s] of every run of the study through `co_simulate`, and the number of
+    """Wall time [s] of every run of the study through `co_simulate` with the FMPy backend
+    (the floor of a Python host; bench_backends compares the native one), and the number of
     master cycles each run made (fewer than its duration asks if the loop diverged)."""
     started = time.perf_counter()
-    cycles = [len(co_simulate(spec, plant_fmu, controller_fmu).signals["time"])
+    cycles = [len(co_simulate(spec, plant_fmu, controller_fmu, backend="fmpy").signals["time"])
               for spec in specs]
     return time.perf_counter() - started, cycles
 
