@@ -107,22 +107,32 @@ def _check_layout(module) -> None:
                                 f"expects {expected}: rebuild it")
 
 
+def _fmu_error(error):
+    """The binding's FmiError as the runner's FmuError; an archive the native master cannot
+    read (the `fmi` crate's modelDescription.xml parser refuses unknown elements and
+    attributes) names the other reader."""
+    from .fmu import FmuError
+
+    message, status = error.args
+    if "not a readable FMU" in message:
+        message += "; --backend fmpy reads it with FMPy instead"
+    return FmuError(message, status)
+
+
 def prepare(*fmus) -> None:
     """Unpacks the FMUs into this process's native cache, before an isolated run forks,
     so that the child reuses them (a child never cleans up what it unpacked)."""
-    from .fmu import FmuError
-
     module = extension()
     for path in fmus:
         try:
             module.prepare(str(path))
         except module.FmiError as error:
-            raise FmuError(*error.args) from None
+            raise _fmu_error(error) from None
 
 
 def co_simulate(spec, plant_fmu, controller_fmu):
     """`master._co_simulate` through the compiled master: the same RunResult."""
-    from .fmu import FmuError, describe
+    from .fmu import describe
     from .master import (DIVERGED_ATTITUDE, DIVERGED_POSITION_ERROR, RunResult, not_applied)
     from .scenario import whole_steps
 
@@ -140,7 +150,7 @@ def co_simulate(spec, plant_fmu, controller_fmu):
             float(spec.duration), float(spec.step), n, DIVERGED_POSITION_ERROR,
             DIVERGED_ATTITUDE)
     except module.FmiError as error:
-        raise FmuError(*error.args) from None
+        raise _fmu_error(error) from None
     model = describe(controller_fmu).modelName if skipped else ""
     messages = [f"{model} does not declare {k}: the scenario's value is not applied"
                 for k in skipped]
