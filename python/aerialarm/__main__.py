@@ -66,6 +66,9 @@ def main(argv: list[str] | None = None) -> int:
     identify.add_argument("rest", nargs=argparse.REMAINDER)
     check = sub.add_parser("check", help="validate scenario files")
     check.add_argument("files", nargs="+", type=Path)
+    run3d = sub.add_parser("run3d", help="the 3D check: grasp and oscillation on "
+                                         "AerialArm3DPlant vs the planar plant (study3d)")
+    run3d.add_argument("--out", type=Path, default=Path("results"))
     args, extra = parser.parse_known_args(argv)
     if args.command == "byoc":
         from .hosts.byoc import main as byoc_main
@@ -95,6 +98,13 @@ def main(argv: list[str] | None = None) -> int:
                 loaded.append(load(f))
                 print(f"{f}: ok")
             distinct(loaded)  # two files of one name would overwrite each other's results
+        elif args.command == "run3d":
+            from .study3d import run_study
+
+            for row in run_study(args.out):
+                print(f"{row['scenario']:12s} Case-{row['case']}: "
+                      f"{'completed' if row['completed'] else 'stopped'}, Plane-A gap "
+                      f"x1 {row['x1_gap_max']:.2e} m, final |y1| {row['y1_final']:.2e} m")
         else:
             from .runner import run_all
 

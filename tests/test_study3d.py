@@ -1,0 +1,77 @@
+"""The 3D check through the packaged FMUs: AerialArm3DPlant validates, AerialArm3D.ssp is
+SSP 1.0 and FMPy runs it, and on the report's grasp with a Plane-B disturbance the planar
+controller keeps Plane-A within the coupling bound of the planar run while the Plane-B
+controller removes the lateral offset and the yaw rate."""
+
+from __future__ import annotations
+
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy.ssp.ssd import read_ssd
+from fmpy.validation import validate_fmu
+
+from aerialarm import fmu_dir
+from aerialarm.study3d import coupling_bound, run_3d
+
+SSP_3D = "AerialArm3D.ssp"
+
+
+@pytest.fixture(scope="module")
+def fmus(plant_fmu, controller_fmu):
+    d = fmu_dir()
+    for name in ("AerialArm3DPlant.fmu", "PlaneBHoverController.fmu", SSP_3D):
+        assert (d / name).exists(), f"packaging writes {name}"
+    return d
+
+
+def test_both_new_fmus_validate(fmus):
+    for name in ("AerialArm3DPlant.fmu", "PlaneBHoverController.fmu"):
+        assert validate_fmu(str(fmus / name)) == [], name
+
+
+def test_the_3d_system_file_is_ssp_1_0_with_the_three_units(fmus):
+    ssd = read_ssd(str(fmus / SSP_3D), validate=True)
+    assert {c.name for c in ssd.system.elements} == {"plant", "controller", "plane_b"}
+    with zipfile.ZipFile(fmus / SSP_3D) as z:
+        names = set(z.namelist())
+        text = z.read("SystemStructure.ssd").decode()
+    assert {"resources/AerialArm3DPlant.fmu", "resources/AerialArmController.fmu",
+            "resources/PlaneBHoverController.fmu"} <= names
+    # The planar controller's FMU is the very file the planar system ships.
+    with zipfile.ZipFile(fmus / "AerialArm.ssp") as z:
+        planar = z.read("resources/AerialArmController.fmu")
+    with zipfile.ZipFile(fmus / SSP_3D) as z:
+        assert z.read("resources/AerialArmController.fmu") == planar
+    assert "oms-ma" in text
+
+
+def test_fmpy_runs_the_3d_system_file(fmus):
+    from fmpy.ssp.simulation import simulate_ssp
+
+    from aerialarm.hosts.fmpy_ssp import parameter_set
+    from aerialarm.hosts.system_file import read
+
+    # FMPy's runner takes the file's parameter bindings as an argument (hosts/fmpy_ssp.py).
+    system = read(fmus / SSP_3D)
+    result = simulate_ssp(str(fmus / SSP_3D), stop_time=3.0, step_size=1e-3,
+                          parameter_set=parameter_set(system))
+    y = np.asarray(result["plant.y1"])
+    x = np.asarray(result["plant.x1"])
+    # Started 0.5 m to the side: the Plane-B loop brings it in while Plane-A flies the grasp.
+    assert abs(y[-1]) < 0.5 * 0.5
+    assert x[-1] > 5.0
+
+
+@pytest.mark.parametrize("elastic", [False, True])
+def test_grasp_plane_a_within_the_coupling_bound_and_plane_b_converges(fmus, elastic):
+    run = run_3d("grasp", elastic, duration=8.0)
+    m = run.metrics
+    assert m["completed"], m["failure"]
+    # Quadruple pole at −3 rad/s: 8 s leave ~1e-7 of the 0.5 m offset in the linear model;
+    # 1 mm and 1 mrad allow for the coupling (the Rust test of the same loop measures 2e-4).
+    assert m["y1_final"] < 1e-3 and m["yaw_final"] < 1e-3, m
+    bound = coupling_bound(m)
+    for name in ("x1_gap_max", "z1_gap_max", "theta12_gap_max"):
+        assert m[name] < bound, (name, m[name], bound)
