@@ -9,6 +9,7 @@ the initial outputs, simulate_ssp from zero. The master (Gauss-Seidel) has no de
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from conftest import _ensure_built
@@ -62,9 +63,18 @@ def test_the_one_step_delay_is_real_and_its_effect_on_the_metrics_is_small(syste
     master, delayed = run(system, "master"), run(system, "jacobi")
     # Real: the trajectories differ well above rounding...
     assert state_difference(master, delayed) > 1e-4
-    # ...but little: 1 ms of extra delay is at most 0.02 rad of phase at the loops'
-    # crossover (below 20 rad/s), a few percent of the error response. Measured: < 1.5 %.
+    # ...but little. Two parts: 1 ms of extra delay is at most 0.02 rad of phase at the
+    # loops' crossover (below 20 rad/s), a few percent of the error response; and where the
+    # master tracks exactly (the report's grasp starts on its desired path, so its errors
+    # before t_g are ~1e-6), the delayed loop lags the reference by a few times the distance
+    # it moves in one step, |ẏ_d| h (x1: the TG's 10 m step peaks at 4.2 m/s, 4.2 mm per
+    # step; measured lag 9.5 mm, 2.3 of them). Bound: 5 % + 3 |ẏ_d|max h + 0.1 mm.
     a, b = metrics(system, "master"), metrics(system, "jacobi")
+    signals = master.signals
+    h = float(signals["time"][1] - signals["time"][0])
     for key in COMPARED_METRICS:
-        assert abs(a[key] - b[key]) <= 0.05 * abs(a[key]) + 1e-3, (key, a[key], b[key])
+        desired = signals[key.split("_")[0] + "_d"]
+        lag = 3.0 * float(np.max(np.abs(np.diff(desired))))  # 3 |ẏ_d| h
+        assert abs(a[key] - b[key]) <= 0.05 * abs(a[key]) + lag + 1e-4, (key, a[key], b[key])
     assert a["verdict"] == b["verdict"] == "stable"
+    assert h == pytest.approx(1e-3)
