@@ -18,6 +18,7 @@ from pathlib import Path
 
 from .. import CONTROLLER_FMU, PLANT_FMU
 from ..errors import UserError
+from ..native import take_backend_option
 from .execution import DEFAULT_OUT, run_study
 from .report import compare, write_report
 
@@ -60,6 +61,8 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    # --backend (as on `aerialarm study`): the workers inherit AERIALARM_BACKEND.
+    argv = take_backend_option(argv)
     if argv and argv[0] not in COMMANDS and argv[0] not in ("-h", "--help"):
         argv.insert(0, "run")
     args = _parser().parse_args(argv)
