@@ -161,7 +161,12 @@ impl FmuModel for Plant3Fmu {
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         let config = config_from(values);
-        let plant = Plant3::new(config, start_time).map_err(ModelError)?;
+        let plant = if values.booleans[vr::EXTERNAL_JOINT as usize] {
+            Plant3::with_external_joint(config, start_time)
+        } else {
+            Plant3::new(config, start_time)
+        }
+        .map_err(ModelError)?;
         if let Some(omega) = config.planar.joint_frequency() {
             // As AerialArmPlant: warn well before RK4 loses the joint mode.
             let wh = omega * config.planar.max_step;
@@ -214,7 +219,14 @@ impl FmuModel for Plant3Fmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("do_step before initialization"))?;
         let was_grasped = plant.grasped();
-        let result = plant.step(t, h, inputs(values));
+        let result = if plant.external_joint() {
+            let mut u = inputs(values);
+            u[2] = values.reals[vr::TAU_JOINT as usize];
+            let stiffness = values.reals[vr::JOINT_STIFFNESS as usize];
+            plant.step_joint(t, h, u, stiffness)
+        } else {
+            plant.step(t, h, inputs(values))
+        };
         // Even on failure the plant holds its last finite state: publish it.
         write_outputs(plant, values);
         result.map_err(ModelError)?;

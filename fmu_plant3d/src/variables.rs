@@ -16,7 +16,7 @@ use model_description::{ModelDescription, ModelInfo, Variable};
 const OUT: OutOfPlane = OutOfPlane::nominal();
 const OUT_LIMITS: OutOfPlaneLimits = OutOfPlaneLimits::nominal();
 
-static VARIABLES: [Variable; 117] = [
+static VARIABLES: [Variable; 120] = [
     input("u_t", vr::U_T, "N", "Thrust command (along body -z)"),
     input(
         "u_r",
@@ -549,6 +549,24 @@ static VARIABLES: [Variable; 117] = [
         .describe("The object is held (true from t_g on)"),
     Variable::integer_parameter("noise_seed", vr::NOISE_SEED, 0).describe(
         "Seed of the noise generators: same seed, same noise (Plane-A: the planar plant's)",
+    ),
+    input(
+        "tau_joint",
+        vr::TAU_JOINT,
+        "N.m",
+        "Joint torque on the link from an external device, reacted on the PVTOL \
+         (external_joint only; not limited by tau_max)",
+    ),
+    Variable::real_input("joint_stiffness", vr::JOINT_STIFFNESS, 0.0)
+        .unit("N.m/rad")
+        .min(0.0)
+        .describe(
+            "The device's stiffness at the step's start: tau_joint is extrapolated through it \
+             over the step (external_joint only; 0 holds it)",
+        ),
+    Variable::boolean_parameter("external_joint", vr::EXTERNAL_JOINT, false).describe(
+        "true: the joint torque is the tau_joint input (e.g. QbmoveVSA), tau is unused; \
+         needs elastic_joint = false",
     ),
 ];
 

@@ -15,9 +15,9 @@ fn declaration_is_valid_fmi() {
     assert_eq!(md.info.model_identifier, "AerialArm3DPlant");
 }
 
-/// The planar plant's coupling to an external joint device (QbmoveVSA): not in the 3D plant
-/// yet (the VSA on the 3D plant is the next issue's).
-const EXTERNAL_JOINT: [&str; 3] = ["external_joint", "tau_joint", "joint_stiffness"];
+/// Planar variables the 3D plant need not declare: none since it has the external-joint
+/// coupling (QbmoveVSA) too.
+const EXTERNAL_JOINT: [&str; 0] = [];
 
 /// Every variable of the planar plant (but the external-joint coupling) exists here with the same type, causality,
 /// variability, unit and start value: a controller or a scenario written for the planar
@@ -48,7 +48,6 @@ fn every_planar_plant_variable_is_declared_alike() {
             VarType::Real => assert_eq!(pv.reals[a], fv.reals[b], "{}", p.name),
             VarType::Integer => assert_eq!(pv.integers[a], fv.integers[b], "{}", p.name),
             VarType::Boolean => assert_eq!(pv.booleans[a], fv.booleans[b], "{}", p.name),
-            _ => {}
         }
         assert_eq!((p.min, p.max), (f.min, f.max), "{}", p.name);
     }

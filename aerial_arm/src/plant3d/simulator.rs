@@ -12,6 +12,7 @@ use super::rkmk;
 use super::sensors::Sensors3;
 use super::state::{ALPHA, BETA, State3};
 use crate::params::Params;
+use crate::plant::joint::ExternalJoint;
 use crate::plant::sensors::SNAP;
 use crate::plant::simulator::{check_step, next_stop};
 
@@ -34,6 +35,8 @@ pub struct Plant3 {
     applied: [f64; 5],
     grasp: GraspPhase,
     sensors: Sensors3,
+    /// `Some` in the external-joint mode ([`Plant3::with_external_joint`]).
+    external: Option<ExternalJoint>,
 }
 
 impl Plant3 {
@@ -76,9 +79,59 @@ impl Plant3 {
             applied: config.apply_limits([0.0; 5]),
             grasp,
             sensors,
+            external: None,
         };
         plant.fire_grasp(start_time);
         Ok(plant)
+    }
+
+    /// The planar plant's external-joint mode (`plant::joint`): the joint torque is the
+    /// third input, on the link and reversed on the body, with Case-R's equations and no
+    /// rotor; Case-E is refused. Within a step the torque is extrapolated through the
+    /// stiffness once per integration substep, at its midpoint (the 3D integrator takes
+    /// held inputs).
+    pub fn with_external_joint(config: Plant3Config, start_time: f64) -> Result<Plant3, String> {
+        if config.planar.params.elastic_joint {
+            return Err(
+                "elastic_joint = true is inconsistent with external_joint = true: the \
+                 external device is the joint's elasticity (use elastic_joint = false)"
+                    .to_string(),
+            );
+        }
+        let mut plant = Plant3::new(config, start_time)?;
+        plant.external = Some(ExternalJoint {
+            stiffness: 0.0,
+            q_start: plant.state.joint[ALPHA],
+        });
+        plant.applied[2] = 0.0;
+        Ok(plant)
+    }
+
+    /// True in the external-joint mode.
+    pub fn external_joint(&self) -> bool {
+        self.external.is_some()
+    }
+
+    /// A step of the external-joint mode: `u = [u_t, u_r, τ_joint, u_roll, u_yaw]` and the
+    /// device's stiffness σ ≥ 0 at the step's start.
+    pub fn step_joint(
+        &mut self,
+        t: f64,
+        h: f64,
+        u: [f64; 5],
+        stiffness: f64,
+    ) -> Result<(), String> {
+        let Some(joint) = self.external.as_mut() else {
+            return Err("step_joint needs the external-joint mode".to_string());
+        };
+        if !(stiffness >= 0.0 && stiffness.is_finite()) {
+            return Err(format!(
+                "joint_stiffness = {stiffness} must be non-negative and finite"
+            ));
+        }
+        joint.stiffness = stiffness;
+        joint.q_start = self.state.joint[ALPHA];
+        self.step(t, h, u)
     }
 
     /// Advance from `t` to `t + h` with `u = [u_t, u_r, τ, u_roll, u_yaw]` held (after the
@@ -86,7 +139,12 @@ impl Plant3 {
     pub fn step(&mut self, t: f64, h: f64, u: [f64; 5]) -> Result<(), String> {
         let max_step = self.config.planar.max_step;
         check_step(t, h, &u, max_step)?;
-        let u = self.config.apply_limits(u);
+        let raw_joint_torque = u[2];
+        let mut u = self.config.apply_limits(u);
+        if self.external.is_some() {
+            // The device limits its own torque.
+            u[2] = raw_joint_torque;
+        }
         self.applied = u;
         let t_end = t + h;
         let mut now = t;
@@ -176,7 +234,19 @@ impl Plant3 {
     fn advance(&mut self, now: f64, next: f64, u: &[f64; 5]) -> Result<(), String> {
         let f_ext = self.impact_force();
         let o = &self.config.out_of_plane;
-        let mut s = rkmk::step(&self.params, o, &self.state, u, &f_ext, next - now);
+        let mut s = match &self.external {
+            None => rkmk::step(&self.params, o, &self.state, u, &f_ext, next - now),
+            Some(joint) => {
+                // The torque at the substep's midpoint (the relative angle advanced along
+                // its rate): second order in the substep, as the held inputs allow.
+                let mid =
+                    self.state.joint[ALPHA] + 0.5 * (next - now) * self.state.joint_rate[ALPHA];
+                let mut v = *u;
+                v[2] -= joint.stiffness * (mid - joint.q_start);
+                let p = ExternalJoint::dynamics_params(&self.params);
+                rkmk::step(&p, o, &self.state, &v, &f_ext, next - now)
+            }
+        };
         if !self.params.elastic_joint {
             s.joint[BETA] = s.joint[ALPHA];
             s.joint_rate[BETA] = s.joint_rate[ALPHA];

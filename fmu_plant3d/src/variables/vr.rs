@@ -53,6 +53,9 @@ pub const NOISE_JOINT_DOT: u32 = 92;
 pub const X1_0: u32 = 93;
 pub const Y1_0: u32 = 103;
 pub const INTEGRATION_STEP: u32 = 109;
+// Reals: the external joint's inputs (as AerialArmPlant's).
+pub const TAU_JOINT: u32 = 110;
+pub const JOINT_STIFFNESS: u32 = 111;
 
 // Booleans.
 pub const ELASTIC_JOINT: u32 = 0;
@@ -61,6 +64,7 @@ pub const GRASP_ENABLED: u32 = 2;
 pub const NOISE_ENABLED: u32 = 3;
 pub const SAMPLING_ENABLED: u32 = 4;
 pub const GRASPED: u32 = 5;
+pub const EXTERNAL_JOINT: u32 = 6;
 
 // Integers.
 pub const NOISE_SEED: u32 = 0;
