@@ -76,10 +76,18 @@ pub fn systems(fmu_archives: &[Archive]) -> Result<Vec<Archive>, String> {
         dir = path.parent().map(Path::to_path_buf);
     }
     let dir = dir.ok_or("no FMU archives to build the system files from")?;
+    // The 3D system is written whenever its three FMUs were built (packaging builds every
+    // FMU; a build of a subset, like the unit tests' catalogues, leaves it out).
+    let three_d = system3d::aerial_arm_3d();
+    let three_d = three_d
+        .components
+        .iter()
+        .all(|c| by_source.contains_key(&c.source))
+        .then(|| (format!("{}.ssp", system3d::NAME), three_d));
     SYSTEMS
         .iter()
         .map(|s| (s.file_name(), s.system()))
-        .chain([(format!("{}.ssp", system3d::NAME), system3d::aerial_arm_3d())])
+        .chain(three_d)
         .map(|(file_name, system)| {
             check::check(&system, &variables)?;
             let mut entries = vec![Entry {
