@@ -64,14 +64,21 @@ def test_fmpy_runs_the_3d_system_file(fmus):
     assert x[-1] > 5.0
 
 
-@pytest.mark.parametrize("elastic", [False, True])
-def test_grasp_plane_a_within_the_coupling_bound_and_plane_b_converges(fmus, elastic):
-    run = run_3d("grasp", elastic, duration=8.0)
-    m = run.metrics
-    assert m["completed"], m["failure"]
+@pytest.mark.parametrize("scenario, elastic, duration, settled", [
     # Quadruple pole at −3 rad/s: 8 s leave ~1e-7 of the 0.5 m offset in the linear model;
     # 1 mm and 1 mrad allow for the coupling (the Rust test of the same loop measures 2e-4).
-    assert m["y1_final"] < 1e-3 and m["yaw_final"] < 1e-3, m
+    ("grasp", False, 8.0, 1e-3),
+    ("grasp", True, 8.0, 1e-3),
+    # 5 s leave ~1e-4 m in the linear model; the link swinging at 0.2 rad keeps exciting
+    # roll through the coupling (measured 1.2e-3 m): 5 mm.
+    ("oscillation", True, 5.0, 5e-3),
+])
+def test_plane_a_within_the_coupling_bound_and_plane_b_converges(fmus, scenario, elastic,
+                                                                 duration, settled):
+    run = run_3d(scenario, elastic, duration=duration)
+    m = run.metrics
+    assert m["completed"] and m["verdict"] == "tracks", m
+    assert m["y1_final"] < settled and m["yaw_final"] < settled, m
     bound = coupling_bound(m)
     for name in ("x1_gap_max", "z1_gap_max", "theta12_gap_max"):
         assert m[name] < bound, (name, m[name], bound)

@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
 
             for row in run_study(args.out):
                 print(f"{row['scenario']:12s} Case-{row['case']}: "
-                      f"{'completed' if row['completed'] else 'stopped'}, Plane-A gap "
+                      f"{row['verdict']}, Plane-A gap "
                       f"x1 {row['x1_gap_max']:.2e} m, final |y1| {row['y1_final']:.2e} m")
         else:
             from .runner import run_all

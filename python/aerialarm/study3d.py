@@ -149,10 +149,16 @@ def run_3d(scenario: str, elastic: bool, *, duration: float | None = None, h: fl
     run = Run3D(scenario, elastic, time, planar, full, failure=failure)
     gaps = {f"{s}_gap_max": float(np.max(np.abs(full[s][:m] - planar[s][:m])))
             for s in ("x1", "z1", "theta12")}
+    # The runner's verdict (master.py): a position error beyond 1 m or an attitude past π/2
+    # is an unstable run, not a crash.
+    unstable = (max(gaps["x1_gap_max"], gaps["z1_gap_max"]) > 1.0
+                or float(np.max(np.abs(full["y1"]))) > 1.0
+                or float(np.max(np.abs(full["roll"]))) > np.pi / 2)
     run.metrics = {
         "scenario": scenario,
         "case": "E" if elastic else "R",
         "completed": not failure,
+        "verdict": "unstable" if unstable or failure else "tracks",
         "failure": failure,
         **gaps,
         "roll_max": float(np.max(np.abs(full["roll"]))),
@@ -218,11 +224,11 @@ def run_study(out: Path, scenarios=("grasp", "oscillation")) -> list[dict]:
             figure(run, out / f"3d_{scenario}_case_{case}.png")
             rows.append(run.metrics)
     (out / "metrics3d.json").write_text(json.dumps(rows, indent=2))
-    lines = ["| scenario | case | completed | max Δx1 [m] | max Δz1 [m] | max Δθ12 [rad] | "
+    lines = ["| scenario | case | verdict | max Δx1 [m] | max Δz1 [m] | max Δθ12 [rad] | "
              "roll max [rad] | yaw max [rad] | final |y1| [m] | final |yaw| [rad] |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['scenario']} | {r['case']} | {'yes' if r['completed'] else 'no'} "
+        lines.append(f"| {r['scenario']} | {r['case']} | {r['verdict']} "
                      f"| {r['x1_gap_max']:.2e} | {r['z1_gap_max']:.2e} "
                      f"| {r['theta12_gap_max']:.2e} | {r['roll_max']:.3f} | {r['yaw_max']:.3f} "
                      f"| {r['y1_final']:.2e} | {r['yaw_final']:.2e} |")
