@@ -46,6 +46,14 @@ fn write_commands(bridge: &Bridge, values: &mut Values) {
         (vr::THETA_EQ, r),
         (vr::EQUILIBRIUM, e),
         (vr::TAU_MODEL, bridge.link_torque(s.theta12)),
+        (
+            vr::U_R_PLANT,
+            Bridge::pvtol_torque(
+                real(values, vr::U_R),
+                real(values, vr::TAU),
+                real(values, vr::TAU_JOINT),
+            ),
+        ),
     ] {
         values.reals[vr as usize] = v;
     }

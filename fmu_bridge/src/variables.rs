@@ -7,12 +7,12 @@
 pub mod vr;
 
 use aerial_arm::qbmove::bridge::{
-    C_IDENTIFIED, JM_EQUIVALENT, KE_IDENTIFIED, OMEGA_SERVO, STIFFNESS_SETTING,
+    C_IDENTIFIED, JM_BELIEVED, KE_IDENTIFIED, OMEGA_SERVO, STIFFNESS_SETTING,
 };
 use model_description::declare::{input, non_negative, output, param};
 use model_description::{ModelDescription, ModelInfo, Variable};
 
-static VARIABLES: [Variable; 20] = [
+static VARIABLES: [Variable; 23] = [
     input(
         "tau",
         vr::TAU,
@@ -89,9 +89,9 @@ static VARIABLES: [Variable; 20] = [
     non_negative(
         "Jm",
         vr::JM,
-        JM_EQUIVALENT,
+        JM_BELIEVED,
         "kg.m2",
-        "The believed rotor's inertia, the controller's Jm (must be positive)",
+        "The believed rotor's inertia, the controller's Jm (Table I; must be positive)",
     ),
     non_negative(
         "stiffness_setting",
@@ -133,6 +133,20 @@ static VARIABLES: [Variable; 20] = [
     )
     .min(1e-7)
     .max(1e-2),
+    input("u_r", vr::U_R, "N.m", "The controller's PVTOL torque"),
+    input(
+        "tau_joint",
+        vr::TAU_JOINT,
+        "N.m",
+        "The device's shaft torque (QbmoveVSA's tau_joint)",
+    ),
+    output(
+        "u_r_plant",
+        vr::U_R_PLANT,
+        "N.m",
+        "PVTOL torque for the plant: u_r - tau + tau_joint (the model's rotor reaction)",
+    )
+    .depends_on(&["u_r", "tau", "tau_joint"]),
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -15,6 +15,11 @@
 //!    gives the reference r = e + (2ζ/ω) ė + ë / ω², with ė ≈ θ̇m − θ̇1 and ë ≈ θ̈m (the
 //!    PVTOL's angular acceleration and the small c q̈ / ke are not measured and left out).
 //!
+//! 4. The believed rotor's motor torque τ reacts on the PVTOL in the controller's model
+//!    (J1 θ̈1 = u_r − τ + …), the device's shaft torque τ_joint in the plant: the bridge
+//!    passes the controller's u_r on as u_r − τ + τ_joint, so that the PVTOL feels what the
+//!    controller's model says (the thrusters supply the believed rotor's reaction).
+//!
 //! The stiffness command is constant: the setting under which ke was identified.
 
 use serde::{Deserialize, Serialize};
@@ -46,8 +51,11 @@ pub const KE_IDENTIFIED: f64 = 7.789;
 pub const C_IDENTIFIED: f64 = 0.0022;
 /// The device setting they were identified at.
 pub const STIFFNESS_SETTING: f64 = 8.0;
-/// Default believed rotor inertia: the Qbmove's two motors moving together, 2 × 0.0233.
-pub const JM_EQUIVALENT: f64 = 2.0 * super::params::JM_QB;
+/// Default believed rotor inertia: Table I's Jm, the controller's own. The rotor is the
+/// bridge's (integrated here, its reaction supplied through u_r), so the controller may
+/// believe any Jm; the report's gains and trajectories are made for this one (with the
+/// Qbmove's own 2 × 0.0233 the ideal Case-E oscillation study itself diverges).
+pub const JM_BELIEVED: f64 = crate::params::JM_NOMINAL;
 
 impl BridgeParams {
     pub fn validate(&self) -> Result<(), String> {
@@ -115,6 +123,12 @@ impl Bridge {
     /// θ̈m for the torque τ with the link at θ12.
     pub fn rotor_acceleration(&self, tau: f64, theta12: f64) -> f64 {
         (tau - self.params.ke * (self.theta_m - theta12)) / self.params.jm
+    }
+
+    /// The PVTOL torque to apply for the controller's `u_r`: the model's reaction −τ in
+    /// place of the device's −τ_joint.
+    pub fn pvtol_torque(u_r: f64, tau: f64, tau_joint: f64) -> f64 {
+        u_r - tau + tau_joint
     }
 
     /// The torque the believed model puts on the link: ke (θm − θ12).

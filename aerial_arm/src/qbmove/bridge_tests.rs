@@ -1,7 +1,7 @@
 //! The bridge alone (its rotor is the controller's model) and with the device: the torque the
 //! Qbmove puts on a moving link follows the believed model's ke (θm − θ12).
 
-use super::bridge::{Bridge, BridgeParams, JM_EQUIVALENT, OMEGA_SERVO, Shaft};
+use super::bridge::{Bridge, BridgeParams, JM_BELIEVED, OMEGA_SERVO, Shaft};
 use super::{Command, Qbmove, QbmoveParams};
 
 /// The stiffness and damping `aerialarm identify` finds at stiffness_ref = 8: the springs
@@ -13,7 +13,7 @@ fn params() -> BridgeParams {
     BridgeParams {
         ke: KE_ID,
         c: C_ID,
-        jm: JM_EQUIVALENT,
+        jm: JM_BELIEVED,
         stiffness_ref: 8.0,
         omega: OMEGA_SERVO,
         zeta: 1.0,
@@ -30,10 +30,10 @@ fn the_believed_rotor_is_the_case_e_rotor() {
     for _ in 0..500 {
         b.step(h, tau, th12, 0.0).unwrap();
     }
-    let w = (KE_ID / JM_EQUIVALENT).sqrt();
+    let w = (KE_ID / JM_BELIEVED).sqrt();
     let centre = th12 + tau / KE_ID;
     let expected = centre + (0.0 - centre) * (w * 0.5).cos();
-    // RK4 at ω dt = 1.3e-3: phase error per step (ω dt)⁵/120 ≈ 3e-17, nothing over 5000.
+    // RK4 at ω dt = 4.4e-4: phase error per step (ω dt)⁵/120 ≈ 1e-19, nothing over 5000.
     assert!(
         (b.rotor().0 - expected).abs() < 1e-10,
         "{} vs {expected}",
@@ -67,6 +67,8 @@ fn commands_track_the_rotor_relative_to_the_housing() {
     let tau = KE_ID * (0.15 - 0.12);
     let (e, r) = b.commands(tau, &s);
     assert!((e - 0.05).abs() < 1e-15 && (r - e).abs() < 1e-15, "{e} {r}");
+    // The PVTOL gets the model's reaction −τ instead of the device's −τ_joint.
+    assert_eq!(Bridge::pvtol_torque(1.0, 0.5, 0.25), 0.75);
 }
 
 #[test]
@@ -95,7 +97,7 @@ fn the_device_realizes_the_model_torque_on_a_moving_link() {
         theta12_dot: a * w,
         theta1_dot: 0.0,
     };
-    let tau0 = JM_EQUIVALENT * rotor_ddot(0.0) + KE_ID * (rotor(0.0) - link(0.0));
+    let tau0 = JM_BELIEVED * rotor_ddot(0.0) + KE_ID * (rotor(0.0) - link(0.0));
     let (_, r0) = bridge.commands(tau0, &s0);
     let mut dev = Qbmove::new(qp, cmd(r0), link(0.0), 0.0).unwrap();
     let h = 1e-3;
@@ -108,7 +110,7 @@ fn the_device_realizes_the_model_torque_on_a_moving_link() {
             theta12_dot: a * w * (w * t).cos(),
             theta1_dot: 0.0,
         };
-        let tau = JM_EQUIVALENT * rotor_ddot(t) + KE_ID * (bridge.rotor().0 - link(t));
+        let tau = JM_BELIEVED * rotor_ddot(t) + KE_ID * (bridge.rotor().0 - link(t));
         let (_, r) = bridge.commands(tau, &s);
         if t > 0.5 {
             // After the start-up transient of the servos (ten 10 ms time constants).

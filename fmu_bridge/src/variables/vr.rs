@@ -23,3 +23,7 @@ pub const ZETA_SERVO: u32 = 16;
 pub const THETA1M_0: u32 = 17;
 pub const THETA1M_DOT_0: u32 = 18;
 pub const INTEGRATION_STEP: u32 = 19;
+// Reals: the reaction pass-through.
+pub const U_R: u32 = 20;
+pub const TAU_JOINT: u32 = 21;
+pub const U_R_PLANT: u32 = 22;
