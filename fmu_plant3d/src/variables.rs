@@ -5,6 +5,7 @@
 //! either unchanged. Out-of-plane parameters are choices, marked in their descriptions
 //! (`aerial_arm::plant3d::config` says why each).
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::params::{G_NOMINAL, J2_NOMINAL, JM_NOMINAL};
@@ -42,234 +43,274 @@ static VARIABLES: [Variable; 120] = [
         "N.m",
         "Torque command about body z (yaw)",
     ),
-    output("x1", vr::X1, "m", "PC1 position, world x (forward)"),
-    output("z1", vr::X1 + 1, "m", "PC1 position, world z (down)"),
-    output("theta1", vr::X1 + 2, "rad", "Plane-A attitude: ZYX pitch"),
+    output("x1", vr::X1, "m", "PC1 position, world x (forward)").initial_depends_on(knowns::X1),
+    output("z1", vr::X1 + 1, "m", "PC1 position, world z (down)").initial_depends_on(knowns::Z1),
+    output("theta1", vr::X1 + 2, "rad", "Plane-A attitude: ZYX pitch")
+        .initial_depends_on(knowns::THETA1),
     output(
         "theta12",
         vr::X1 + 3,
         "rad",
         "Absolute link angle in Plane-A: pitch + joint angle (0: hanging down)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12),
     output(
         "theta1m",
         vr::X1 + 4,
         "rad",
         "Absolute motor angle in Plane-A: pitch + rotor angle; equals theta12 in Case-R",
-    ),
-    output("x1_dot", vr::X1 + 5, "m/s", "PC1 velocity, world x"),
-    output("z1_dot", vr::X1 + 6, "m/s", "PC1 velocity, world z"),
-    output("theta1_dot", vr::X1 + 7, "rad/s", "ZYX pitch rate"),
-    output("theta12_dot", vr::X1 + 8, "rad/s", "Rate of theta12"),
+    )
+    .initial_depends_on(knowns::THETA1M),
+    output("x1_dot", vr::X1 + 5, "m/s", "PC1 velocity, world x").initial_depends_on(knowns::X1_DOT),
+    output("z1_dot", vr::X1 + 6, "m/s", "PC1 velocity, world z").initial_depends_on(knowns::Z1_DOT),
+    output("theta1_dot", vr::X1 + 7, "rad/s", "ZYX pitch rate")
+        .initial_depends_on(knowns::THETA1_DOT),
+    output("theta12_dot", vr::X1 + 8, "rad/s", "Rate of theta12")
+        .initial_depends_on(knowns::THETA12_DOT),
     output(
         "theta1m_dot",
         vr::X1 + 9,
         "rad/s",
         "Rate of theta1m; equals theta12_dot in Case-R",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_DOT),
     output(
         "x1_meas",
         vr::X1_MEAS,
         "m",
         "Measured x1 (camera: sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::X1_MEAS),
     output(
         "z1_meas",
         vr::X1_MEAS + 1,
         "m",
         "Measured z1 (camera: sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::Z1_MEAS),
     output(
         "theta1_meas",
         vr::X1_MEAS + 2,
         "rad",
         "Measured theta1 (IMU: sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1_MEAS),
     output(
         "theta12_meas",
         vr::X1_MEAS + 3,
         "rad",
         "Measured theta12 (encoder: sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12_MEAS),
     output(
         "theta1m_meas",
         vr::X1_MEAS + 4,
         "rad",
         "Measured theta1m (encoder: sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_MEAS),
     output(
         "x1_dot_meas",
         vr::X1_MEAS + 5,
         "m/s",
         "Measured x1_dot (sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::X1_DOT_MEAS),
     output(
         "z1_dot_meas",
         vr::X1_MEAS + 6,
         "m/s",
         "Measured z1_dot (sampled at rate_pos, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::Z1_DOT_MEAS),
     output(
         "theta1_dot_meas",
         vr::X1_MEAS + 7,
         "rad/s",
         "Measured theta1_dot (sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1_DOT_MEAS),
     output(
         "theta12_dot_meas",
         vr::X1_MEAS + 8,
         "rad/s",
         "Measured theta12_dot (sampled at rate_att, noisy)",
-    ),
+    )
+    .initial_depends_on(knowns::THETA12_DOT_MEAS),
     output(
         "theta1m_dot_meas",
         vr::X1_MEAS + 9,
         "rad/s",
         "Measured theta1m_dot (sampled at rate_att, noisy)",
-    ),
-    output("y1", vr::Y1, "m", "PC1 position, world y (right)"),
-    output("y1_dot", vr::Y1 + 1, "m/s", "PC1 velocity, world y"),
-    output("roll", vr::Y1 + 2, "rad", "ZYX roll"),
-    output("yaw", vr::Y1 + 3, "rad", "ZYX yaw"),
-    output("roll_dot", vr::Y1 + 4, "rad/s", "ZYX roll rate"),
-    output("yaw_dot", vr::Y1 + 5, "rad/s", "ZYX yaw rate"),
+    )
+    .initial_depends_on(knowns::THETA1M_DOT_MEAS),
+    output("y1", vr::Y1, "m", "PC1 position, world y (right)").initial_depends_on(knowns::Y1),
+    output("y1_dot", vr::Y1 + 1, "m/s", "PC1 velocity, world y").initial_depends_on(knowns::Y1_DOT),
+    output("roll", vr::Y1 + 2, "rad", "ZYX roll").initial_depends_on(knowns::ROLL),
+    output("yaw", vr::Y1 + 3, "rad", "ZYX yaw").initial_depends_on(knowns::YAW),
+    output("roll_dot", vr::Y1 + 4, "rad/s", "ZYX roll rate").initial_depends_on(knowns::ROLL_DOT),
+    output("yaw_dot", vr::Y1 + 5, "rad/s", "ZYX yaw rate").initial_depends_on(knowns::YAW_DOT),
     output(
         "y1_meas",
         vr::Y1_MEAS,
         "m",
         "Measured y1 (sampled at rate_pos, noise_pos)",
-    ),
+    )
+    .initial_depends_on(knowns::Y1_MEAS),
     output(
         "y1_dot_meas",
         vr::Y1_MEAS + 1,
         "m/s",
         "Measured y1_dot (sampled at rate_pos, noise_vel)",
-    ),
+    )
+    .initial_depends_on(knowns::Y1_DOT_MEAS),
     output(
         "roll_meas",
         vr::Y1_MEAS + 2,
         "rad",
         "Measured roll (sampled at rate_att, noise_theta1)",
-    ),
+    )
+    .initial_depends_on(knowns::ROLL_MEAS),
     output(
         "yaw_meas",
         vr::Y1_MEAS + 3,
         "rad",
         "Measured yaw (sampled at rate_att, noise_theta1)",
-    ),
+    )
+    .initial_depends_on(knowns::YAW_MEAS),
     output(
         "roll_dot_meas",
         vr::Y1_MEAS + 4,
         "rad/s",
         "Measured roll_dot (sampled at rate_att, noise_theta1_dot)",
-    ),
+    )
+    .initial_depends_on(knowns::ROLL_DOT_MEAS),
     output(
         "yaw_dot_meas",
         vr::Y1_MEAS + 5,
         "rad/s",
         "Measured yaw_dot (sampled at rate_att, noise_theta1_dot)",
-    ),
+    )
+    .initial_depends_on(knowns::YAW_DOT_MEAS),
     Variable::real_output("q_w", vr::Q_W)
-        .describe("Attitude quaternion (body to world, Hamilton), w"),
+        .describe("Attitude quaternion (body to world, Hamilton), w")
+        .initial_depends_on(knowns::Q_W),
     Variable::real_output("q_x", vr::Q_W + 1)
-        .describe("Attitude quaternion (body to world, Hamilton), x"),
+        .describe("Attitude quaternion (body to world, Hamilton), x")
+        .initial_depends_on(knowns::Q_X),
     Variable::real_output("q_y", vr::Q_W + 2)
-        .describe("Attitude quaternion (body to world, Hamilton), y"),
+        .describe("Attitude quaternion (body to world, Hamilton), y")
+        .initial_depends_on(knowns::Q_Y),
     Variable::real_output("q_z", vr::Q_W + 3)
-        .describe("Attitude quaternion (body to world, Hamilton), z"),
+        .describe("Attitude quaternion (body to world, Hamilton), z")
+        .initial_depends_on(knowns::Q_Z),
     output(
         "omega_x",
         vr::OMEGA_X,
         "rad/s",
         "Body angular velocity about body x",
-    ),
+    )
+    .initial_depends_on(knowns::OMEGA_X),
     output(
         "omega_y",
         vr::OMEGA_X + 1,
         "rad/s",
         "Body angular velocity about body y",
-    ),
+    )
+    .initial_depends_on(knowns::OMEGA_Y),
     output(
         "omega_z",
         vr::OMEGA_X + 2,
         "rad/s",
         "Body angular velocity about body z",
-    ),
+    )
+    .initial_depends_on(knowns::OMEGA_Z),
     output(
         "alpha",
         vr::ALPHA,
         "rad",
         "Joint angle: link relative to the body, about body y",
-    ),
-    output("alpha_dot", vr::ALPHA_DOT, "rad/s", "Joint rate"),
+    )
+    .initial_depends_on(knowns::ALPHA),
+    output("alpha_dot", vr::ALPHA_DOT, "rad/s", "Joint rate").initial_depends_on(knowns::ALPHA_DOT),
     output(
         "beta",
         vr::BETA,
         "rad",
         "Rotor angle (output side) relative to the body; equals alpha in Case-R",
-    ),
+    )
+    .initial_depends_on(knowns::BETA),
     output(
         "beta_dot",
         vr::BETA_DOT,
         "rad/s",
         "Rotor rate relative to the body",
-    ),
-    output("xe", vr::XE, "m", "End-effector position, world x"),
-    output("ye", vr::XE + 1, "m", "End-effector position, world y"),
-    output("ze", vr::XE + 2, "m", "End-effector position, world z"),
+    )
+    .initial_depends_on(knowns::BETA_DOT),
+    output("xe", vr::XE, "m", "End-effector position, world x").initial_depends_on(knowns::XE),
+    output("ye", vr::XE + 1, "m", "End-effector position, world y").initial_depends_on(knowns::YE),
+    output("ze", vr::XE + 2, "m", "End-effector position, world z").initial_depends_on(knowns::ZE),
     output(
         "xe_dot",
         vr::XE + 3,
         "m/s",
         "End-effector velocity, world x",
-    ),
+    )
+    .initial_depends_on(knowns::XE_DOT),
     output(
         "ye_dot",
         vr::XE + 4,
         "m/s",
         "End-effector velocity, world y",
-    ),
+    )
+    .initial_depends_on(knowns::YE_DOT),
     output(
         "ze_dot",
         vr::XE + 5,
         "m/s",
         "End-effector velocity, world z",
-    ),
+    )
+    .initial_depends_on(knowns::ZE_DOT),
     output(
         "u_t_applied",
         vr::U_T_APPLIED,
         "N",
         "Thrust after the actuator limits",
     )
-    .depends_on(&["u_t"]),
+    .depends_on(&["u_t"])
+    .initial_depends_on(knowns::U_T_APPLIED),
     output(
         "u_r_applied",
         vr::U_T_APPLIED + 1,
         "N.m",
         "Pitch torque after the actuator limits",
     )
-    .depends_on(&["u_r"]),
+    .depends_on(&["u_r"])
+    .initial_depends_on(knowns::U_R_APPLIED),
     output(
         "tau_applied",
         vr::U_T_APPLIED + 2,
         "N.m",
         "Motor torque after the actuator limits",
     )
-    .depends_on(&["tau"]),
+    .depends_on(&["tau"])
+    .initial_depends_on(knowns::TAU_APPLIED),
     output(
         "u_roll_applied",
         vr::U_T_APPLIED + 3,
         "N.m",
         "Roll torque after the actuator limits",
     )
-    .depends_on(&["u_roll"]),
+    .depends_on(&["u_roll"])
+    .initial_depends_on(knowns::U_ROLL_APPLIED),
     output(
         "u_yaw_applied",
         vr::U_T_APPLIED + 4,
         "N.m",
         "Yaw torque after the actuator limits",
     )
-    .depends_on(&["u_yaw"]),
+    .depends_on(&["u_yaw"])
+    .initial_depends_on(knowns::U_YAW_APPLIED),
     param(
         "g",
         vr::G,
@@ -546,7 +587,8 @@ static VARIABLES: [Variable; 120] = [
     Variable::boolean_parameter("sampling_enabled", vr::SAMPLING_ENABLED, false)
         .describe("Sample and hold the *_meas outputs at rate_pos and rate_att"),
     Variable::boolean_output("grasped", vr::GRASPED)
-        .describe("The object is held (true from t_g on)"),
+        .describe("The object is held (true from t_g on)")
+        .initial_depends_on(knowns::GRASPED),
     Variable::integer_parameter("noise_seed", vr::NOISE_SEED, 0).describe(
         "Seed of the noise generators: same seed, same noise (Plane-A: the planar plant's)",
     ),
