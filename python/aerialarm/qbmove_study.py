@@ -53,7 +53,12 @@ def ideal_specs(name: str, ke: float = KE_ID, jm: float = JM_BELIEVED, *,
     period is the free swing of that joint."""
     scenario = resolve(name)
     joint = {"ke": ke, "Jm": jm}
-    variants = [dataclasses.replace(v, plant={**v.plant, **joint}) for v in scenario.variants]
+    # A variant's own ke (grasp_case_e's "ke=30") gives way to the identified joint too; the
+    # variants that then coincide are run once (run_specs).
+    variants = [dataclasses.replace(v, plant={**v.plant, **joint},
+                                    label=f"{v.label} (ke identified)" if "ke" in v.plant
+                                    else v.label)
+                for v in scenario.variants]
     scenario = dataclasses.replace(scenario, plant={**scenario.plant, **joint},
                                    variants=variants)
     if duration is not None:
@@ -204,18 +209,23 @@ def figure(name: str, label: str, ideal: dict, qb: dict, ke: float, path: Path) 
 
 
 def run_study(name: str, out: Path, *, duration: float | None = None,
-              kind: str = "nominal") -> list[dict]:
+              kind: str = "nominal", controller: dict | None = None) -> list[dict]:
+    """Each run of the study ideal and bridged; `controller` overrides the controller's
+    settings (e.g. `osc_amplitude`)."""
     scenario, specs = ideal_specs(name, duration=duration, kind=kind)
     rows = []
     for spec in specs:
+        spec.controller.update(controller or {})
         started = wallclock.perf_counter()
         ideal = co_simulate(spec)
         qb = bridged(spec)
         metrics = {"study": name, "run": spec.label, "ideal_verdict": ideal.verdict,
-                   "qbmove_verdict": qb["verdict"], **compare(ideal.signals, qb["signals"]),
+                   "qbmove_verdict": qb["verdict"], **(controller or {}),
+                   **compare(ideal.signals, qb["signals"]),
                    "wall_time": wallclock.perf_counter() - started}
-        figure(name, spec.label, ideal.signals, qb["signals"], KE_ID,
-               out / f"{name}_{spec.key}.png")
+        suffix = "".join(f"_{k}={v}" for k, v in (controller or {}).items())
+        figure(name, spec.label + suffix.replace("_", " "), ideal.signals, qb["signals"],
+               KE_ID, out / f"{name}_{spec.key}{suffix}.png")
         rows.append(metrics)
     return rows
 
@@ -227,12 +237,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results") / "qbmove")
     parser.add_argument("--kind", choices=("nominal", "actual"), default="nominal")
     parser.add_argument("--duration", type=float)
+    parser.add_argument("--osc-amplitude", type=float,
+                        help="the oscillation's θ12 amplitude [rad] (default: the study's)")
     args = parser.parse_args(argv)
+    controller = {} if args.osc_amplitude is None else {"osc_amplitude": args.osc_amplitude}
     rows = []
     for name in args.names:
-        rows += run_study(name, args.out, duration=args.duration, kind=args.kind)
+        rows += run_study(name, args.out, duration=args.duration, kind=args.kind,
+                          controller=controller)
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / f"metrics_{args.kind}.json").write_text(json.dumps(rows, indent=2))
+    suffix = "".join(f"_{k}={v}" for k, v in controller.items())
+    (args.out / f"metrics_{args.kind}{suffix}.json").write_text(json.dumps(rows, indent=2))
     for r in rows:
         print(json.dumps(r))
     return 0
