@@ -148,7 +148,10 @@ def test_the_command_runs_a_study_with_either_backend(tmp_path):
 def test_the_checkout_loads_the_extension_its_build_made():
     module = native.extension()
     assert module.__file__ == str(native.CHECKOUT_EXTENSION)
-    newest = max(p.stat().st_mtime for crate in ("cosim_master", "cosim_master_py")
-                 for p in (ROOT / crate).rglob("*") if p.suffix in (".rs", ".c", ".toml"))
+    # What the extension is built from (not the crates' tests, which cargo builds apart).
+    sources = [p for crate in ("cosim_master", "cosim_master_py")
+               for p in [ROOT / crate / "Cargo.toml", ROOT / crate / "build.rs",
+                         *(ROOT / crate / "src").rglob("*")] if p.is_file()]
+    newest = max(p.stat().st_mtime for p in sources)
     assert native.CHECKOUT_EXTENSION.stat().st_mtime >= newest, (
         "the native master is older than its sources: run `cargo run --release -p packaging`")
