@@ -82,3 +82,17 @@ def test_plane_a_within_the_coupling_bound_and_plane_b_converges(fmus, scenario,
     bound = coupling_bound(m)
     for name in ("x1_gap_max", "z1_gap_max", "theta12_gap_max"):
         assert m[name] < bound, (name, m[name], bound)
+
+
+def test_libcosim_and_ecos_run_the_3d_system_file_alike(fmus):
+    from aerialarm.hosts import ecos, libcosim
+
+    runs = {host.__name__: host.run_ssp(fmus / SSP_3D) for host in (ecos, libcosim)}
+    for name, r in runs.items():
+        assert r.stable, (name, r.verdict)
+        # The grasp flown to its end (x1 → 10 m, z1 → −0.4 m) although the vehicle started
+        # 0.5 m aside and yawing: Plane-B was held, or Plane-A could not track.
+        assert abs(r.signals["x1"][-1] - 10.0) < 1e-2 and abs(r.signals["z1"][-1] + 0.4) < 1e-2
+    a, b = (runs[n].signals["x1"] for n in sorted(runs))
+    # Both hosts run the same fixed-step Jacobi loop on the same FMUs: rounding apart.
+    assert np.max(np.abs(a - b)) < 1e-9
