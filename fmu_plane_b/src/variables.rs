@@ -8,14 +8,21 @@ pub mod vr;
 use aerial_arm::params::{G_NOMINAL, J2_NOMINAL, JM_NOMINAL};
 use aerial_arm::plane_b::PlaneBConfig;
 use model_description::declare::{input, non_negative, output, param};
-use model_description::{ModelDescription, ModelInfo, Variable};
+use model_description::{Knowns, ModelDescription, ModelInfo, Variable};
 
 const NOMINAL: PlaneBConfig = PlaneBConfig::nominal(false);
 
-/// Every input: the controller's outputs depend on all of them directly.
-const ALL_INPUTS: &[&str] = &[
-    "y1", "y1_dot", "roll", "yaw", "roll_dot", "yaw_dot", "theta1", "theta12", "u_t",
+/// The inputs each output reads directly (the lateral law does not read yaw, the yaw law
+/// reads only yaw and the arm's geometry), and what each is computed from at initialization:
+/// those inputs and the model parameters its law uses (checked by perturbation in
+/// `tests/initial_dependencies.rs`).
+const ROLL_INPUTS: &[&str] = &[
+    "y1", "y1_dot", "roll", "roll_dot", "theta1", "theta12", "u_t",
 ];
+const YAW_INPUTS: &[&str] = &["yaw", "yaw_dot", "theta1", "theta12"];
+const ARM: &[&str] = &["m1", "mm", "m2", "J2", "J2a", "d2x", "d2z", "dex", "dez"];
+const ROLL_KNOWNS: Knowns = &[ROLL_INPUTS, ARM, &["J1x", "pole_y", "y1_ref"]];
+const YAW_KNOWNS: Knowns = &[YAW_INPUTS, ARM, &["J1z", "pole_yaw", "yaw_ref"]];
 
 static VARIABLES: [Variable; 32] = [
     input(
@@ -62,8 +69,12 @@ static VARIABLES: [Variable; 32] = [
         "N",
         "Thrust (AerialArmController's u_t or the plant's u_t_applied)",
     ),
-    output("u_roll", vr::U_ROLL, "N.m", "Roll torque command").depends_on(ALL_INPUTS),
-    output("u_yaw", vr::U_YAW, "N.m", "Yaw torque command").depends_on(ALL_INPUTS),
+    output("u_roll", vr::U_ROLL, "N.m", "Roll torque command")
+        .depends_on(ROLL_INPUTS)
+        .initial_depends_on(ROLL_KNOWNS),
+    output("u_yaw", vr::U_YAW, "N.m", "Yaw torque command")
+        .depends_on(YAW_INPUTS)
+        .initial_depends_on(YAW_KNOWNS),
     param("g", vr::G, G_NOMINAL, "m/s2", "Gravity (model)"),
     non_negative("m1", vr::G + 1, 1.0, "kg", "PVTOL body mass (model)"),
     non_negative("mm", vr::G + 2, 0.2, "kg", "Motor stator mass (model)"),
