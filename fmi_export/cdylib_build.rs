@@ -24,5 +24,10 @@ fn main() {
     } else if target.contains("linux") {
         println!("cargo::rustc-cdylib-link-arg=-Wl,--exclude-libs=ALL");
     }
-    println!("cargo::rerun-if-changed=build.rs");
+    // The script reads nothing but TARGET (a change of which rebuilds everything anyway), and
+    // cargo recompiles and reruns it when its own source changes. Naming one file that every
+    // crate has turns off cargo's default of rerunning on any change in the package; the
+    // script's own path cannot be named here because it differs per crate (a name of a file
+    // that does not exist, such as `build.rs`, would rerun the script on every build).
+    println!("cargo::rerun-if-changed=Cargo.toml");
 }

@@ -35,7 +35,7 @@
 //! unknown load (≈ 6 a / λ²). θ12 at −10 already saturates τ after the impact.
 //!
 //! ```text
-//! cargo test --release -p aerial_arm control::tests::tuning -- --ignored --nocapture
+//! cargo run --release -p aerial_arm --example pole_sweep
 //! ```
 
 pub mod config;

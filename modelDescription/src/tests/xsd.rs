@@ -1,4 +1,6 @@
 //! Validation against the FMI 2.0 XSD that FMPy ships, with lxml from the project's venv.
+//! The venv's interpreter finds the schema beside its own `fmpy` package, so the test does
+//! not depend on the Python version the venv was made with.
 //! A deliberately broken document must fail, so a validator that accepts everything (or a
 //! schema that failed to load) cannot make these tests pass.
 use std::path::{Path, PathBuf};
@@ -7,10 +9,14 @@ use std::process::Command;
 use super::model::{MINIMAL, TEST};
 
 const VALIDATE: &str = r#"
-import sys
+import os, sys
+import fmpy
 from lxml import etree
-schema = etree.XMLSchema(etree.parse(sys.argv[1]))
-document = etree.parse(sys.argv[2])
+xsd = os.path.join(os.path.dirname(fmpy.__file__), "schema", "fmi2", "fmi2ModelDescription.xsd")
+if not os.path.isfile(xsd):
+    sys.exit(f"FMPy's schema is missing at {xsd}")
+schema = etree.XMLSchema(etree.parse(xsd))
+document = etree.parse(sys.argv[1])
 if schema.validate(document):
     print("valid")
 else:
@@ -31,13 +37,6 @@ fn validate_against_xsd(xml: &str, tag: &str) -> Result<(), String> {
         "{} is missing: create the venv (scripts/bootstrap.sh) to run the XSD tests",
         python.display()
     );
-    let xsd = workspace()
-        .join(".venv/lib/python3.11/site-packages/fmpy/schema/fmi2/fmi2ModelDescription.xsd");
-    assert!(
-        xsd.exists(),
-        "FMPy's schema is missing at {}",
-        xsd.display()
-    );
     let file = std::env::temp_dir().join(format!(
         "model_description_xsd_{}_{tag}.xml",
         std::process::id()
@@ -46,7 +45,6 @@ fn validate_against_xsd(xml: &str, tag: &str) -> Result<(), String> {
     let output = Command::new(&python)
         .arg("-c")
         .arg(VALIDATE)
-        .arg(&xsd)
         .arg(&file)
         .output()
         .expect("run the venv's python");

@@ -27,10 +27,9 @@ fn entries() -> Vec<Entry> {
 
 #[test]
 fn same_inputs_give_the_same_bytes_whatever_the_order() {
+    // No timestamp comes from the clock: the next test pins every entry's time to the zip
+    // epoch, so waiting here for the clock to move would prove nothing more.
     let a = zip_bytes(entries()).unwrap();
-    // Across a second boundary, so a timestamp taken from the clock would differ (zip
-    // times have a resolution of two seconds).
-    std::thread::sleep(std::time::Duration::from_millis(2100));
     let mut reversed = entries();
     reversed.reverse();
     let b = zip_bytes(reversed).unwrap();

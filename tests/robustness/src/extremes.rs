@@ -13,12 +13,10 @@ use crate::targets::{Target, Value};
 use fmi_host::{FmuState, Instance, Status};
 use model_description::{Causality, VarType, Variable};
 
-/// Parameters whose extremes made AerialArmPlant loop (practically) forever, found by
-/// `tests/extremes.rs`: a sampling rate of 1e300 Hz scheduled 1e298 sample instants per
-/// step, an integration step of 2.2e-308 s asked for 4e305 substeps. The declarations now
-/// bound them (rate_* <= 1e5 Hz, integration_step in [1e-7, 1e-2] s). Still known to hang
-/// (skipped; `known_hangs_are_still_hangs`, ignored, runs them): none.
-pub const KNOWN_HANGS: &[(&str, &str)] = &[];
+// Extremes that made AerialArmPlant loop (practically) forever, found by
+// `tests/extremes.rs`: a sampling rate of 1e300 Hz scheduled 1e298 sample instants per step,
+// an integration step of 2.2e-308 s asked for 4e305 substeps. The declarations now bound
+// them (rate_* <= 1e5 Hz, integration_step in [1e-7, 1e-2] s), so every case runs.
 
 /// The extreme values of `v` its declaration admits.
 pub fn values(v: &Variable) -> Vec<Value> {

@@ -91,27 +91,9 @@ pub fn rows() -> Vec<Row> {
             .filter(|c| c.refusal.is_none())
             .count()
     }));
-    let hangs = |t: &Target| {
-        crate::extremes::cases(t)
-            .iter()
-            .filter(|(v, ..)| crate::extremes::KNOWN_HANGS.contains(&(t.name, v.name)))
-            .count()
-    };
     rows.push(row(
         "numbers: finite extremes run or refused cleanly",
-        |t| crate::extremes::cases(t).len() - hangs(t),
-    ));
-    rows.push(row(
-        "KNOWN HANGS found (skipped until the models bound them)",
-        |t| {
-            let steps = cases::step_sizes::KNOWN_HANGS.contains(&t.name);
-            hangs(t)
-                + if steps {
-                    cases::step_sizes::HUGE_STEPS.len()
-                } else {
-                    0
-                }
-        },
+        |t| crate::extremes::cases(t).len(),
     ));
     rows.push(row(
         "step sizes: accepted near-misses and stop-time checks",
@@ -140,7 +122,10 @@ pub fn rows() -> Vec<Row> {
     rows.push(row("memory: instantiate/free cycles (RSS)", |_| {
         MEMORY_CYCLES
     }));
-    rows.push(row("valgrind memcheck: FMUs in the closed-loop run", |_| 1));
+    // The memcheck run is the plant-controller closed loop (`src/closed_loop.rs`).
+    rows.push(row("valgrind memcheck: FMUs in the closed-loop run", |t| {
+        usize::from(std::ptr::eq(t, &crate::PLANT) || std::ptr::eq(t, &crate::CONTROLLER))
+    }));
     rows.push(row(
         "random calls (proptest, state machine checked)",
         |_| crate::random::OPS * crate::random::SEQUENCES as usize,

@@ -116,8 +116,6 @@ fn communication_points_within_the_tolerance_and_variable_steps_are_accepted() {
 /// Finite step sizes far beyond a run's length, each under a deadline.
 use robustness::cases::step_sizes::HUGE_STEPS;
 
-use robustness::cases::step_sizes::KNOWN_HANGS;
-
 fn huge_step(t: &'static Target, h: f64) -> Result<Status, String> {
     robustness::watchdog::within(std::time::Duration::from_secs(20), move || {
         let mut i = configured(t, "huge");
@@ -136,10 +134,7 @@ fn huge_step(t: &'static Target, h: f64) -> Result<Status, String> {
 
 #[test]
 fn huge_finite_steps_return() {
-    for t in TARGETS
-        .into_iter()
-        .filter(|t| !KNOWN_HANGS.contains(&t.name))
-    {
+    for t in TARGETS {
         for h in HUGE_STEPS {
             let s = huge_step(t, h).unwrap_or_else(|e| panic!("{}: h = {h:e}: {e}", t.name));
             assert!(
@@ -159,18 +154,5 @@ fn huge_finite_steps_return() {
             t.name,
             i.messages()
         );
-    }
-}
-
-#[test]
-#[ignore = "hangs until the plant bounds its substeps per step; see KNOWN_HANGS"]
-fn huge_steps_known_to_hang() {
-    for t in TARGETS
-        .into_iter()
-        .filter(|t| KNOWN_HANGS.contains(&t.name))
-    {
-        for h in HUGE_STEPS {
-            println!("{}: h = {h:e}: {:?}", t.name, huge_step(t, h));
-        }
     }
 }

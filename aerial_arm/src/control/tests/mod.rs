@@ -9,4 +9,3 @@ mod hold_shape;
 mod sampled;
 mod sim;
 mod timing;
-mod tuning;

@@ -117,9 +117,8 @@ pub fn near_points(h: f64) -> Vec<(f64, f64)> {
 /// Finite step sizes far beyond any run (`tests/step_sizes.rs`: known to hang both models).
 pub const HUGE_STEPS: [f64; 2] = [1e300, f64::MAX];
 
-/// Both FMUs subdivide a communication step into internal steps (the plant's RK4 substeps
-/// of integration_step, the controller's trajectory-generator steps), so a finite h of
-/// 1e300 s asks for ~1e302 of them. This suite found that hang; both models now refuse a
-/// step needing more than 1e8 internal steps with an error. FMUs still known to hang on
-/// them (skipped; `huge_steps_known_to_hang`, ignored, shows it): none.
-pub const KNOWN_HANGS: &[&str] = &[];
+// Both FMUs subdivide a communication step into internal steps (the plant's RK4 substeps of
+// integration_step, the controller's trajectory-generator steps), so a finite h of 1e300 s
+// asks for ~1e302 of them. This suite found that hang; both models now refuse a step needing
+// more than 1e8 internal steps with an error, and `tests/step_sizes.rs` runs every FMU on
+// them.
