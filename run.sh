@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the FMUs and the SSP system files, identify
 # the arm's free-swing period, run the report's studies through FMPy, and write figures,
-# signals (CSV) and the metrics table (Markdown and JSON) under results/.
+# signals (CSV) and the metrics table (Markdown and JSON) under results/; then the 3D check
+# (figures 3d_*.png, metrics3d.md/json).
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/bootstrap.sh
@@ -9,4 +10,6 @@ cargo run --quiet --release -p packaging
 # .venv holds the package in editable mode: these run this checkout's sources on its FMUs.
 .venv/bin/python -m aerialarm.free_swing --out results
 .venv/bin/aerialarm run --out results
+# The report's 3D check: the planar controller on AerialArm3DPlant with PlaneBHoverController.
+.venv/bin/aerialarm run3d --out results
 echo "results: $(ls results/*.png | wc -l) figures, results/metrics.md, results/metrics.json"
