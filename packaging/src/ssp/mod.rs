@@ -10,6 +10,7 @@ mod check;
 mod ssd;
 mod study;
 mod system3d;
+mod system_qbmove;
 
 #[cfg(test)]
 mod tests;
@@ -84,10 +85,18 @@ pub fn systems(fmu_archives: &[Archive]) -> Result<Vec<Archive>, String> {
         .iter()
         .all(|c| by_source.contains_key(&c.source))
         .then(|| (format!("{}.ssp", system3d::NAME), three_d));
+    // Likewise the Qbmove system (docs/qbmove.md), with its five FMUs.
+    let qbmove = system_qbmove::aerial_arm_3d_qbmove();
+    let qbmove = qbmove
+        .components
+        .iter()
+        .all(|c| by_source.contains_key(&c.source))
+        .then(|| (format!("{}.ssp", system_qbmove::NAME), qbmove));
     SYSTEMS
         .iter()
         .map(|s| (s.file_name(), s.system()))
         .chain(three_d)
+        .chain(qbmove)
         .map(|(file_name, system)| {
             check::check(&system, &variables)?;
             let mut entries = vec![Entry {
