@@ -27,6 +27,12 @@ const BRIDGE: &str = "bridge";
 
 /// The identified joint the controller believes (`aerialarm identify`, bridge default).
 const KE_IDENTIFIED: f64 = 7.789;
+/// The device's stiffness setting, 8 N m/rad, as the preset the firmware maps it to:
+/// acosh(8 / (2 a k)) / a with the plugin's a = 8.9992, k = 0.0019. The system file sets
+/// the preset (command_mode 1) rather than wiring the bridge's `stiffness_ref`: hosts that
+/// start every connected input at zero (FMPy's SSP runner) would command a stiffness of 0,
+/// which the device refuses, while an unconnected input keeps its bound value.
+const PRESET_FOR_8: f64 = 0.6831943597061696;
 /// The link and attitude the device and the bridge read (true for the device, measured for
 /// the bridge).
 const SHAFT: [&str; 4] = ["theta12", "theta1", "theta12_dot", "theta1_dot"];
@@ -79,7 +85,7 @@ pub fn aerial_arm_3d_qbmove() -> System {
     plane_b.extend(outputs(&PLANE_B_CONTROL));
 
     let mut qbmove = inputs(&SHAFT);
-    qbmove.extend(inputs(&["theta_eq", "stiffness_ref"]));
+    qbmove.extend(inputs(&["theta_eq"]));
     qbmove.extend(outputs(&[
         "tau_joint",
         "joint_stiffness",
@@ -116,7 +122,6 @@ pub fn aerial_arm_3d_qbmove() -> System {
     connections.extend(SHAFT.iter().map(|n| wire((PLANT, &meas(n)), (BRIDGE, n))));
     connections.extend(SHAFT.iter().map(|n| wire((PLANT, n), (QBMOVE, n))));
     connections.push(wire((BRIDGE, "theta_eq"), (QBMOVE, "theta_eq")));
-    connections.push(wire((BRIDGE, "stiffness_ref"), (QBMOVE, "stiffness_ref")));
     connections.push(wire((QBMOVE, "tau_joint"), (PLANT, "tau_joint")));
     connections.push(wire((QBMOVE, "tau_joint"), (BRIDGE, "tau_joint")));
     connections.push(wire(
@@ -182,7 +187,16 @@ pub fn aerial_arm_3d_qbmove() -> System {
                 name: QBMOVE.to_string(),
                 source: format!("resources/{QBMOVE_FMU}.fmu"),
                 connectors: qbmove,
-                parameters: Vec::new(),
+                parameters: vec![
+                    Parameter {
+                        name: "command_mode".to_string(),
+                        value: Value::Integer(1),
+                    },
+                    Parameter {
+                        name: "preset".to_string(),
+                        value: Value::Real(PRESET_FOR_8),
+                    },
+                ],
             },
             Component {
                 name: BRIDGE.to_string(),
