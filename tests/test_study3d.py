@@ -72,6 +72,9 @@ def test_fmpy_runs_the_3d_system_file(fmus):
     # 5 s leave ~1e-4 m in the linear model; the link swinging at 0.2 rad keeps exciting
     # roll through the coupling (measured 1.2e-3 m): 5 mm.
     ("oscillation", True, 5.0, 5e-3),
+    # Case-R's rigid link passes its reaction to the body undamped and Plane-B settles
+    # slowly (measured 1.8 cm at 5 s, 6 mm at 8 s): a tenth of the offset.
+    ("oscillation", False, 5.0, 5e-2),
 ])
 def test_plane_a_within_the_coupling_bound_and_plane_b_converges(fmus, scenario, elastic,
                                                                  duration, settled):

@@ -46,16 +46,20 @@ PLANE_B_SIGNALS = ("y1", "roll", "yaw", "y1_dot", "roll_dot", "yaw_dot", "u_roll
 #: The report's scenarios as the planar studies fly them (scenarios/*.toml, noise off):
 #: the Case-R grasp with the limits on and the default poles, the Case-E grasp with the
 #: limits off and the x1 pole at -8 rad/s; the oscillations with x1 at -12, z1 at -20 and
-#: the limits on.
+#: the zero-order-hold compensation off, Case-E with the limits on, Case-R off (its "limits
+#: off" run: with them the planar Case-R loop itself diverges at the report's 0.2 rad,
+#: model.md's bound of 0.17 rad).
 SCENARIOS = {
     ("grasp", False): ({"grasp_enabled": True, "limits_enabled": True},
                        {"trajectory": 1, "known_object_mass": True}),
     ("grasp", True): ({"grasp_enabled": True, "limits_enabled": False},
                       {"trajectory": 1, "known_object_mass": True, "lc_pole_x1": -8.0}),
-    ("oscillation", False): ({"limits_enabled": True},
-                             {"trajectory": 2, "lc_pole_x1": -12.0, "lc_pole_z1": -20.0}),
+    ("oscillation", False): ({"limits_enabled": False},
+                             {"trajectory": 2, "lc_pole_x1": -12.0, "lc_pole_z1": -20.0,
+                              "zoh_compensation": False}),
     ("oscillation", True): ({"limits_enabled": True},
-                            {"trajectory": 2, "lc_pole_x1": -12.0, "lc_pole_z1": -20.0}),
+                            {"trajectory": 2, "lc_pole_x1": -12.0, "lc_pole_z1": -20.0,
+                             "zoh_compensation": False}),
 }
 
 #: The Plane-B disturbance: 0.5 m to the side and yawing at 0.5 rad/s.
@@ -151,6 +155,8 @@ def run_3d(scenario: str, elastic: bool, *, duration: float | None = None, h: fl
             for s in ("x1", "z1", "theta12")}
     # The runner's verdict (master.py): a position error beyond 1 m or an attitude past π/2
     # is an unstable run, not a crash.
+    planar_unstable = (float(np.max(np.abs(planar["z1"]))) > 1.0
+                       or float(np.max(np.abs(planar["theta1"]))) > np.pi)
     unstable = (max(gaps["x1_gap_max"], gaps["z1_gap_max"]) > 1.0
                 or float(np.max(np.abs(full["y1"]))) > 1.0
                 or float(np.max(np.abs(full["roll"]))) > np.pi / 2)
@@ -159,6 +165,7 @@ def run_3d(scenario: str, elastic: bool, *, duration: float | None = None, h: fl
         "case": "E" if elastic else "R",
         "completed": not failure,
         "verdict": "unstable" if unstable or failure else "tracks",
+        "planar_verdict": "unstable" if planar_unstable else "tracks",
         "failure": failure,
         **gaps,
         "roll_max": float(np.max(np.abs(full["roll"]))),
@@ -224,11 +231,11 @@ def run_study(out: Path, scenarios=("grasp", "oscillation")) -> list[dict]:
             figure(run, out / f"3d_{scenario}_case_{case}.png")
             rows.append(run.metrics)
     (out / "metrics3d.json").write_text(json.dumps(rows, indent=2))
-    lines = ["| scenario | case | verdict | max Δx1 [m] | max Δz1 [m] | max Δθ12 [rad] | "
+    lines = ["| scenario | case | planar | 3D | max Δx1 [m] | max Δz1 [m] | max Δθ12 [rad] | "
              "roll max [rad] | yaw max [rad] | final |y1| [m] | final |yaw| [rad] |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['scenario']} | {r['case']} | {r['verdict']} "
+        lines.append(f"| {r['scenario']} | {r['case']} | {r['planar_verdict']} | {r['verdict']} "
                      f"| {r['x1_gap_max']:.2e} | {r['z1_gap_max']:.2e} "
                      f"| {r['theta12_gap_max']:.2e} | {r['roll_max']:.3f} | {r['yaw_max']:.3f} "
                      f"| {r['y1_final']:.2e} | {r['yaw_final']:.2e} |")

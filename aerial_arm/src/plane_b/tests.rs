@@ -24,18 +24,11 @@ fn fly(elastic: bool, trajectory: Trajectory, b: OutOfPlaneInitial, t_end: f64) 
     let mut cfg = ControllerConfig::nominal(elastic);
     cfg.trajectory = trajectory;
     cfg.known_object_mass = true;
-    // The planar studies' settings (scenarios/*.toml): the Case-E grasp with the limits off
-    // and x1 at −8 rad/s (with the limits a ke = 8 grasp diverges, planar or not); the
-    // oscillations with x1 at −12 and z1 at −20 rad/s, limits on (their "limits on" runs:
-    // with the limits off the planar loop swings the pitch at ~45 rad/s, which the 3D body's
-    // gyroscopic coupling turns into a roll-yaw instability no near-hover Plane-B loop holds).
+    // The planar study's setting (scenarios/grasp_case_e.toml): the Case-E grasp with the
+    // limits off and x1 at −8 rad/s (with the limits a ke = 8 grasp diverges, planar or not).
     if grasp && elastic {
         planar.limits.enabled = false;
         cfg.lc_poles[0] = -8.0;
-    }
-    if !grasp {
-        cfg.lc_poles[0] = -12.0;
-        cfg.lc_poles[1] = -20.0;
     }
     let mut flat = Plant::new(planar, 0.0).unwrap();
     let mut full = Plant3::new(
@@ -104,8 +97,7 @@ fn plane_b_converges_and_plane_a_stays_within_the_coupling_bound_of_the_planar_r
         yaw_dot: 0.5,
         ..OutOfPlaneInitial::default()
     };
-    // The grasp, both cases (the oscillation's planar settings live in its scenario files;
-    // the study runs it).
+    // The grasp, both cases (the oscillations run through the FMUs: tests/test_study3d.py).
     for (elastic, trajectory) in [(false, Trajectory::Grasp), (true, Trajectory::Grasp)] {
         let o = fly(elastic, trajectory, disturbance, 8.0);
         println!(
