@@ -94,10 +94,8 @@ impl Sensors {
             (false, true) => (NOISE_REDRAW_RATE, NOISE_REDRAW_RATE),
             (false, false) => (0.0, 0.0),
         };
-        let mut position_rng = ChaCha8Rng::seed_from_u64(config.seed);
-        position_rng.set_stream(0);
-        let mut attitude_rng = ChaCha8Rng::seed_from_u64(config.seed);
-        attitude_rng.set_stream(1);
+        let position_rng = noise_stream(config.seed, 0);
+        let attitude_rng = noise_stream(config.seed, 1);
         let mut sensors = Sensors {
             config,
             elastic_joint,
@@ -177,6 +175,23 @@ impl Sensors {
     }
 }
 
+/// The noise generator of one channel group: stream `stream` of the ChaCha8 generator seeded
+/// with `seed`. Every seeded sensor in the crate (this plant's two groups, the Qbmove's
+/// encoders) draws from its own stream of the seed, so one seed set on several devices gives
+/// each its own, independent draws.
+pub(crate) fn noise_stream(seed: u64, stream: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream);
+    rng
+}
+
+/// One zero-mean Gaussian draw of standard deviation `sigma` from `rng`.
+#[inline]
+pub(crate) fn gaussian(rng: &mut ChaCha8Rng, sigma: f64) -> f64 {
+    let standard: f64 = rng.sample(StandardNormal);
+    sigma * standard
+}
+
 /// One group's sample: hold the truth and draw fresh noise, channel by channel in order.
 #[inline]
 fn sample(
@@ -190,8 +205,7 @@ fn sample(
     for &i in channels {
         held[i] = truth[i];
         if config.noise_enabled {
-            let standard: f64 = rng.sample(StandardNormal);
-            noise[i] = config.sigma[i] * standard;
+            noise[i] = gaussian(rng, config.sigma[i]);
         }
     }
 }

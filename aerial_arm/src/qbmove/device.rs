@@ -10,11 +10,48 @@
 //! Motor angles are relative to the housing; the housing's own rotation (the PVTOL's θ̈1)
 //! does not enter the motors' equations: a choice, as the rotors' absolute inertia J is
 //! already the gearbox-reflected one and θ̈1 stays small near hover.
+//!
+//! The encoders (motor 1, motor 2, shaft; angles and rates) are sampled and held at
+//! `rate_meas`; with [`EncoderNoise::enabled`] each sample carries seeded Gaussian noise of
+//! Table II's encoder levels, drawn by the plant's own sensor code
+//! (`crate::plant::sensors`) so that both devices share one noise model.
 
+use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::command::Command;
 use super::params::QbmoveParams;
+use crate::plant::NoiseLevels;
+use crate::plant::sensors::{gaussian, noise_stream};
+
+/// The stream of the seed the encoders draw from: the plant's sensors draw from streams 0
+/// and 1 of theirs, so a plant and a device given the same seed do not share draws.
+const NOISE_STREAM: u64 = 2;
+
+/// The encoders' noise: on or off, its seed, and its standard deviations.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EncoderNoise {
+    pub enabled: bool,
+    pub seed: u64,
+    /// σ of the three angle channels [rad].
+    pub sigma_angle: f64,
+    /// σ of the three rate channels [rad/s].
+    pub sigma_rate: f64,
+}
+
+impl EncoderNoise {
+    /// Table II's encoder levels (3σ = 0.001 rad and 0.002 rad/s, the plant's `noise_joint`
+    /// and `noise_joint_dot`: the Qbmove's encoders are the arm's joint encoders), on or off.
+    pub fn table_two(enabled: bool, seed: u64) -> Self {
+        let levels = NoiseLevels::table_two();
+        EncoderNoise {
+            enabled,
+            seed,
+            sigma_angle: levels.joint / 3.0,
+            sigma_rate: levels.joint_dot / 3.0,
+        }
+    }
+}
 
 /// Instants closer than this are one (as the plant's sensors do).
 const SNAP: f64 = 1e-12;
@@ -26,21 +63,42 @@ pub struct Qbmove {
     omega: [f64; 2],
     refs: [f64; 2],
     time: f64,
-    /// Held samples: motor 1, motor 2, output shaft [rad].
-    measured: [f64; 3],
+    /// Held samples: motor 1, motor 2, output shaft [rad], then their rates [rad/s].
+    measured: [f64; 6],
+    noise: EncoderNoise,
+    rng: ChaCha8Rng,
     /// Index of the next sample instant k / rate_meas.
     next_sample: f64,
 }
 
 impl Qbmove {
     /// The device at `start_time` with both motors at rest at the references `command`
-    /// gives, the shaft at `q`; the first sample is taken here.
+    /// gives, the shaft at `q` and at rest, noiseless encoders; the first sample is taken
+    /// here.
     pub fn new(
         params: QbmoveParams,
         command: Command,
         q: f64,
         start_time: f64,
     ) -> Result<Self, String> {
+        Self::with_encoders(
+            params,
+            EncoderNoise::table_two(false, 0),
+            command,
+            (q, 0.0),
+            start_time,
+        )
+    }
+
+    /// As [`Qbmove::new`], with the shaft at `shaft` = (q, q̇) and the encoders' `noise`.
+    pub fn with_encoders(
+        params: QbmoveParams,
+        noise: EncoderNoise,
+        command: Command,
+        shaft: (f64, f64),
+        start_time: f64,
+    ) -> Result<Self, String> {
+        let (q, q_dot) = shaft;
         params.validate()?;
         if !start_time.is_finite() {
             return Err(format!("start time = {start_time} must be finite"));
@@ -52,10 +110,12 @@ impl Qbmove {
             omega: [0.0; 2],
             refs,
             time: start_time,
-            measured: [refs[0], refs[1], q],
+            measured: [refs[0], refs[1], q, 0.0, 0.0, q_dot],
             next_sample: (start_time * params.rate_meas + SNAP).floor() + 1.0,
+            noise,
+            rng: noise_stream(noise.seed, NOISE_STREAM),
         };
-        dev.measured = dev.sample(q);
+        dev.sample(q, q_dot);
         Ok(dev)
     }
 
@@ -92,13 +152,38 @@ impl Qbmove {
         })
     }
 
-    /// The encoders' held samples: motor 1, motor 2, shaft [rad].
-    pub fn measured(&self) -> [f64; 3] {
+    /// The encoders' held samples: motor 1, motor 2, shaft [rad], then motor 1, motor 2,
+    /// shaft rates [rad/s].
+    pub fn measured(&self) -> [f64; 6] {
         self.measured
     }
 
-    fn sample(&self, q: f64) -> [f64; 3] {
-        [self.theta[0], self.theta[1], q]
+    /// The encoders' noise.
+    pub fn noise(&self) -> &EncoderNoise {
+        &self.noise
+    }
+
+    /// Takes a sample with the shaft at `q`, `q_dot`: the truth, plus one draw per channel
+    /// in channel order when the noise is on (off, the truth itself, bit for bit).
+    fn sample(&mut self, q: f64, q_dot: f64) {
+        self.measured = [
+            self.theta[0],
+            self.theta[1],
+            q,
+            self.omega[0],
+            self.omega[1],
+            q_dot,
+        ];
+        if self.noise.enabled {
+            for (i, m) in self.measured.iter_mut().enumerate() {
+                let sigma = if i < 3 {
+                    self.noise.sigma_angle
+                } else {
+                    self.noise.sigma_rate
+                };
+                *m += gaussian(&mut self.rng, sigma);
+            }
+        }
     }
 
     /// Advance from `t` to `t + h` with the command held and the shaft at q + q̇ s; every
@@ -135,7 +220,7 @@ impl Qbmove {
             self.rk4(now - t, next - now, q, q_dot);
             now = next;
             if (now - sample_at).abs() < SNAP {
-                self.measured = self.sample(q + q_dot * (now - t));
+                self.sample(q + q_dot * (now - t), q_dot);
                 self.next_sample += 1.0;
             }
         }

@@ -26,7 +26,7 @@ pub mod spring;
 
 pub use bridge::{Bridge, BridgeParams, Shaft};
 pub use command::Command;
-pub use device::Qbmove;
+pub use device::{EncoderNoise, Qbmove};
 pub use params::QbmoveParams;
 pub use spring::Springs;
 

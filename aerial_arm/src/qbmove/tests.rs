@@ -201,3 +201,123 @@ fn default_position_loop_is_critically_damped() {
     // KD_QB is 2 √(kp J) rounded to four digits: ζ within 1e-4 of 1.
     assert!((zeta - 1.0).abs() < 1e-4, "{zeta}");
 }
+
+/// A device holding its equilibrium, the shaft moving slowly, stepped one encoder period at
+/// a time, so that each step ends on a sample instant; returns every sample's noise, that
+/// is the measurement minus the truth at its instant, channel by channel.
+fn encoder_noise(noise: EncoderNoise, samples: usize) -> Vec<[f64; 6]> {
+    let p = QbmoveParams::qbmove();
+    let cmd = stiff_command(0.0, 8.0);
+    let h = 1.0 / p.rate_meas;
+    let mut dev = Qbmove::with_encoders(p, noise, cmd, (0.0, 0.05), 0.0).unwrap();
+    let mut out = Vec::with_capacity(samples);
+    for k in 0..samples {
+        let t = k as f64 * h;
+        let (q, q_dot) = (0.05 * t, 0.05);
+        dev.step(t, h, cmd, q, q_dot).unwrap();
+        let (theta, omega) = dev.motors();
+        let truth = [theta[0], theta[1], q + q_dot * h, omega[0], omega[1], q_dot];
+        let m = dev.measured();
+        out.push([0, 1, 2, 3, 4, 5].map(|i| m[i] - truth[i]));
+    }
+    out
+}
+
+#[test]
+fn encoder_noise_has_table_two_statistics() {
+    const N: usize = 20_000;
+    let noise = EncoderNoise::table_two(true, 42);
+    // Table II: 3σ = 0.001 rad on the angles, 0.002 rad/s on the rates.
+    assert_eq!(noise.sigma_angle, 0.001 / 3.0);
+    assert_eq!(noise.sigma_rate, 0.002 / 3.0);
+    let draws = encoder_noise(noise, N);
+    for ch in 0..6 {
+        let sigma = if ch < 3 {
+            noise.sigma_angle
+        } else {
+            noise.sigma_rate
+        };
+        let x: Vec<f64> = draws.iter().map(|d| d[ch]).collect();
+        let mean = x.iter().sum::<f64>() / N as f64;
+        let sd = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (N - 1) as f64).sqrt();
+        let beyond = x.iter().filter(|v| v.abs() > 3.0 * sigma).count();
+        eprintln!(
+            "channel {ch}: mean/sigma {:.4}, sd/sigma {:.4}, beyond 3 sigma {beyond}",
+            mean / sigma,
+            sd / sigma
+        );
+        // The mean of N draws has σ/√N: 4.5 of those is exceeded with probability 7e-6.
+        assert!(
+            mean.abs() < 4.5 * sigma / (N as f64).sqrt(),
+            "channel {ch}: mean {mean} for sigma {sigma}"
+        );
+        // The sample deviation's relative spread is 1/√(2N) = 0.5 %: 3 % is six of those.
+        assert!(
+            (sd / sigma - 1.0).abs() < 0.03,
+            "channel {ch}: sd {sd} for sigma {sigma}"
+        );
+        // Gaussian tails: 0.27 % beyond 3σ, 54 of 20 000 with a binomial spread of 7.3;
+        // 54 ± 30 is four of those.
+        assert!(
+            (24..=84).contains(&beyond),
+            "channel {ch}: {beyond} draws beyond 3 sigma"
+        );
+    }
+    // Channels are drawn independently: the correlation of neighbours' draws has spread
+    // 1/√N = 0.007; 0.035 is five of those.
+    for ch in 0..5 {
+        let r: f64 = draws.iter().map(|d| d[ch] * d[ch + 1]).sum::<f64>()
+            / (N as f64
+                * draws.iter().map(|d| d[ch] * d[ch]).sum::<f64>().sqrt()
+                * draws
+                    .iter()
+                    .map(|d| d[ch + 1] * d[ch + 1])
+                    .sum::<f64>()
+                    .sqrt()
+                / N as f64);
+        assert!(
+            r.abs() < 0.035,
+            "channels {ch}, {}: correlation {r}",
+            ch + 1
+        );
+    }
+}
+
+#[test]
+fn encoder_noise_is_the_seeds() {
+    let run = |seed| encoder_noise(EncoderNoise::table_two(true, seed), 200);
+    assert_eq!(run(7), run(7));
+    let (a, b) = (run(7), run(8));
+    // Every draw of another seed differs (equal f64 draws have probability ~0).
+    assert!(
+        a.iter()
+            .zip(&b)
+            .all(|(x, y)| x.iter().zip(y).all(|(u, v)| u != v))
+    );
+}
+
+#[test]
+fn noise_off_is_the_truth_and_the_noise_leaves_the_dynamics_alone() {
+    let p = QbmoveParams::qbmove();
+    let cmd = stiff_command(0.1, 6.0);
+    let h = 0.7e-3; // not a divisor of the encoder period: samples fall inside steps.
+    let mut plain = Qbmove::new(p, cmd, 0.0, 0.0).unwrap();
+    let mut off =
+        Qbmove::with_encoders(p, EncoderNoise::table_two(false, 9), cmd, (0.0, 0.0), 0.0).unwrap();
+    let mut on =
+        Qbmove::with_encoders(p, EncoderNoise::table_two(true, 9), cmd, (0.0, 0.0), 0.0).unwrap();
+    for k in 0..500 {
+        let t = k as f64 * h;
+        let (q, q_dot) = (0.2 * (10.0 * t).sin(), 2.0 * (10.0 * t).cos());
+        for dev in [&mut plain, &mut off, &mut on] {
+            dev.step(t, h, cmd, q, q_dot).unwrap();
+        }
+        // Off: the seed is never read; the encoders and the motors are the noiseless
+        // device's, bit for bit.
+        assert_eq!(off.motors(), plain.motors());
+        assert_eq!(off.measured(), plain.measured());
+        // On: the same motors bit for bit (the noise is on the measurement only).
+        assert_eq!(on.motors(), plain.motors());
+        assert_ne!(on.measured(), plain.measured());
+    }
+}
