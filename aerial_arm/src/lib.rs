@@ -8,6 +8,7 @@
 
 pub mod control;
 pub mod dynamics;
+pub mod hover;
 pub mod params;
 pub mod plane_b;
 pub mod plant;

@@ -74,7 +74,7 @@ fn check_replay(fmu: &Fmu, study: &Study, x: &Exchange<'_>, rec: &Recording) {
 type Cycle = fn(&mut fmi_host::Instance<'_>, &Exchange<'_>, &[f64], f64, f64, &mut [f64]);
 
 fn main() {
-    let path = cdylib_path("fmu_controller").expect("Cargo builds the controller's cdylib");
+    let path = cdylib_path("fmu_controller_cdylib").expect("Cargo builds the controller's cdylib");
     let fmu = Fmu::load(&path).expect("load the controller FMU");
     println!(
         "AerialArmController through the C ABI ({}), 1 ms steps, 10 s studies",

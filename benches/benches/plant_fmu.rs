@@ -57,7 +57,8 @@ fn check_replay(fmu: &Fmu, study: &Study, x: &Exchange<'_>, rec: &Recording) {
 }
 
 fn main() {
-    let path = cdylib_path("fmu_plant").expect("Cargo builds the plant's cdylib for this bench");
+    let path =
+        cdylib_path("fmu_plant_cdylib").expect("Cargo builds the plant's cdylib for this bench");
     let fmu = Fmu::load(&path).expect("load the plant FMU");
     println!(
         "AerialArmPlant through the C ABI ({}), 1 ms steps, 10 s studies",

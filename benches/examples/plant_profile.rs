@@ -18,7 +18,7 @@ fn main() {
     let rec = record(&study);
     let mut sum = 0.0;
     if args.iter().any(|a| a == "fmu") {
-        let fmu = Fmu::load(cdylib_path("fmu_plant").unwrap()).unwrap();
+        let fmu = Fmu::load(cdylib_path("fmu_plant_cdylib").unwrap()).unwrap();
         let inputs = reals(&DESCRIPTION, &["u_t", "u_r", "tau"]);
         let outputs = real_vrs(&DESCRIPTION, Causality::Output);
         let x = Exchange {

@@ -8,7 +8,7 @@ use fmi_host::Fmu;
 use fmu_controller::model::config_from;
 use fmu_controller::variables::DESCRIPTION;
 #[allow(unused_imports)] // the fmi2… functions, for in_process_api!
-use fmu_controller::*;
+use fmu_controller_cdylib::*;
 use model_description::Causality;
 use perf::closed_loop::record;
 use perf::counting_alloc::{INSTRUMENTED_SYSTEM, StatsAlloc};

@@ -10,16 +10,17 @@
 /// fmi_export::export_fmu!(MyModel);
 /// ```
 ///
-/// Invoke it once, at the crate root of a `cdylib` crate (`crate-type = ["cdylib", "rlib"]`
-/// if Rust tests also link the crate). It also defines a hidden module `__fmi2` there.
+/// Invoke it once, at the crate root of a thin `cdylib` crate that holds nothing else
+/// (`fmu_plant/cdylib/`: `crate-type = ["cdylib", "rlib"]` so that `cargo test` builds the
+/// library before the tests that load it). It also defines a hidden module `__fmi2` there.
+/// The model stays in its own crate without the macro, so tests, benches and other FMUs link
+/// any number of models into one binary: two invocations in one binary would be duplicate
+/// `fmi2…` symbols. (A cargo feature cannot make that choice: a workspace build unifies the
+/// features of a crate across every package that depends on it.)
 ///
-/// Two things the macro cannot do for the FMU crate:
-/// * keep `fmi-sys`'s own `#[no_mangle] callback_log` out of the library's exports: copy
-///   `tests/fmi_dummy_fmu/build.rs` (a linker version script) into the FMU crate, and check
-///   the result with `fmi_host::exported_symbols`;
-/// * avoid duplicate `fmi2…` symbols when one binary links two FMU rlibs: put the invocation
-///   behind a cargo feature (`#[cfg(feature = "export")] fmi_export::export_fmu!(M);`) or
-///   keep such binaries off the FMU crates.
+/// What the macro cannot do for the crate: keep `fmi-sys`'s own `#[no_mangle]
+/// callback_log` out of the library's exports. `build = "../../fmi_export/cdylib_build.rs"`
+/// (a linker version script) does, and `fmi_host::conformance` checks the result.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {

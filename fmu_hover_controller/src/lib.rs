@@ -2,17 +2,12 @@
 //! elastic-joint arm, as an FMI 2.0 Co-Simulation FMU with exactly the controller interface
 //! of AerialArmController (`docs/interface.md`), so either can drive the plant.
 //!
-//! The math: [`linearize`] (the plant's equations about hover, exactly, by dual numbers),
-//! [`riccati`] (the algebraic Riccati equation), [`lqr`] (Bryson-weighted gains),
-//! [`controller`] (the control law around the shared reference and trajectory generator).
+//! The control law is `aerial_arm::hover` (linearization, Riccati equation, LQR); this crate
+//! declares the variables and maps them to it. The FMU's shared library is the thin crate
+//! `fmu_hover_controller_cdylib` (`cdylib/`), so that any number of models link into one
+//! test or bench binary without clashing `fmi2…` symbols.
 
-pub mod controller;
-pub mod linearize;
-pub mod lqr;
 pub mod model;
-pub mod riccati;
 pub mod variables;
 
 pub use model::HoverFmu;
-
-fmi_export::export_fmu!(HoverFmu);

@@ -6,9 +6,9 @@ use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::controller::{HoverConfig, HoverController};
-use crate::lqr::{Weights, design};
 use crate::variables::{DESCRIPTION, vr};
+use aerial_arm::hover::controller::{HoverConfig, HoverController};
+use aerial_arm::hover::lqr::{Weights, design};
 
 /// The controller FMU. `None` until `fmi2ExitInitializationMode` (and after a reset).
 #[derive(Serialize, Deserialize)]
@@ -132,7 +132,7 @@ impl FmuModel for HoverFmu {
             .controller
             .as_mut()
             .ok_or_else(|| ModelError::new("do_step before initialization"))?;
-        c.step(t, h, &refs);
+        c.step(t, h, &refs).map_err(ModelError)?;
         let base = c.config().base;
         if base.known_object_mass && t < base.t_g && t + h >= base.t_g - 1e-9 {
             log.log_fmt(

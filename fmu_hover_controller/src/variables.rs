@@ -9,7 +9,7 @@ use aerial_arm::control::ControllerConfig;
 use model_description::declare::param;
 use model_description::{ModelDescription, ModelInfo, Variable};
 
-use crate::lqr::DEFAULT_WEIGHTS;
+use aerial_arm::hover::lqr::DEFAULT_WEIGHTS;
 
 /// The ten measured-state inputs, in the order of the plant's `*_meas` outputs.
 pub const STATE: [&str; 10] = [
@@ -46,7 +46,7 @@ const fn desired(name: &'static str, vr: u32, unit: &'static str, what: &'static
 
 const NOMINAL: ControllerConfig = ControllerConfig::nominal(false);
 
-const W: crate::lqr::Weights = DEFAULT_WEIGHTS;
+const W: aerial_arm::hover::lqr::Weights = DEFAULT_WEIGHTS;
 const M: aerial_arm::params::Params = NOMINAL.model;
 
 static VARIABLES: &[Variable] = &[

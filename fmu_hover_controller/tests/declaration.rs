@@ -1,10 +1,10 @@
 //! The variable table is the controller contract of interface.md, with the same names,
 //! types and units as AerialArmController's, and the adaptor's blocks.
 
+use aerial_arm::hover::lqr::{DEFAULT_WEIGHTS, INPUT_WEIGHT_NAMES, STATE_WEIGHT_NAMES};
 use aerial_arm::params::Params;
 use fmi_export::FmuModel;
 use fmu_hover_controller::HoverFmu;
-use fmu_hover_controller::lqr::{DEFAULT_WEIGHTS, INPUT_WEIGHT_NAMES, STATE_WEIGHT_NAMES};
 use fmu_hover_controller::variables::{STATE, vr};
 use model_description::{Causality, Start, VarType, Variable};
 

@@ -16,17 +16,17 @@ pub struct Fmu {
 
 pub const FMUS: &[Fmu] = &[
     Fmu {
-        package: "fmu_plant",
+        package: "fmu_plant_cdylib",
         describe_bin: "aerial_arm_plant_describe",
         model_identifier: "AerialArmPlant",
     },
     Fmu {
-        package: "fmu_controller",
+        package: "fmu_controller_cdylib",
         describe_bin: "aerial_arm_controller_describe",
         model_identifier: "AerialArmController",
     },
     Fmu {
-        package: "fmu_hover_controller",
+        package: "fmu_hover_controller_cdylib",
         describe_bin: "aerial_arm_hover_controller_describe",
         model_identifier: "AerialArmHoverController",
     },

@@ -3,11 +3,9 @@
 //! same code path as a host calling the FMU's shared library).
 #![allow(dead_code)]
 
-// One source for the test model: the test cdylib's. (A cdylib cannot be linked as a Rust
-// dependency, and a dev-dependency on a crate that depends on fmi_export would link a second
-// copy of this crate.)
-#[path = "../../../tests/fmi_dummy_fmu/src/first_order.rs"]
-pub mod first_order;
+// The test model of `tests/fmi_dummy_fmu`, which exports nothing itself (its shared library
+// is the thin crate `fmi_dummy_fmu_cdylib`), so it is exported here into the test binary.
+pub use fmi_dummy_fmu::first_order;
 
 pub use first_order::{FirstOrder, vr};
 use fmi_export::FmuModel;

@@ -37,8 +37,8 @@ pub const COMMAND: Knowns = &[
     MODEL,
     GRASP_KNOWLEDGE,
     START_POSE,
-    &crate::lqr::STATE_WEIGHT_NAMES,
-    &crate::lqr::INPUT_WEIGHT_NAMES,
+    &aerial_arm::hover::lqr::STATE_WEIGHT_NAMES,
+    &aerial_arm::hover::lqr::INPUT_WEIGHT_NAMES,
 ];
 pub const X1_D: Knowns = &[&["x1_d0"]];
 pub const Z1_D: Knowns = &[&["z1_d0"]];

@@ -95,5 +95,5 @@ fn the_table_is_consistent() {
     }
     let ids: std::collections::HashSet<_> = FMUS.iter().map(|f| f.model_identifier).collect();
     assert_eq!(ids.len(), FMUS.len());
-    assert_eq!(FMUS[0].lib_target(), "fmu_plant");
+    assert_eq!(FMUS[0].lib_target(), "fmu_plant_cdylib");
 }

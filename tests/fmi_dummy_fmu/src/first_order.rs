@@ -1,6 +1,6 @@
 //! A first-order lag `tau·dx/dt = k·u − x`, with one of each kind of variable the layer
 //! handles, and magic inputs that make it panic or fail so the layer's handling of both can
-//! be tested. Shared by fmi_export's tests (included by path) and this cdylib.
+//! be tested. Shared by fmi_export's tests and the thin crate `fmi_dummy_fmu_cdylib`.
 
 use fmi_export::{FmuModel, LOG_CATEGORIES, Log, ModelError, Severity, Values};
 use model_description::{

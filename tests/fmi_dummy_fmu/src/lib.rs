@@ -1,6 +1,5 @@
-//! A test-only FMU: the first-order lag of [`first_order`], exported with one macro call.
-//! Its tests load the built shared library through `fmi_host`, like a real host would.
+//! A test-only model: the first-order lag of [`first_order`]. fmi_export's integration tests
+//! export it into their own binaries; the thin crate `cdylib/` exports it as a shared
+//! library, which its tests load through `fmi_host` like a real host would.
 
 pub mod first_order;
-
-fmi_export::export_fmu!(first_order::FirstOrder);

@@ -11,6 +11,7 @@
 //! This crate calls C, so it has `unsafe`; it is test infrastructure, not part of an FMU.
 
 mod api;
+pub mod conformance;
 mod instance;
 mod library;
 mod locate;

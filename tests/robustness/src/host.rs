@@ -165,14 +165,13 @@ pub fn restored(t: &Target, name: &str, bytes: &[u8]) -> Instance<'static> {
 /// A serialized StepComplete state of `t` after one step, made once per process.
 pub fn sample_state(t: &Target) -> &'static [u8] {
     use std::sync::OnceLock;
-    static PLANT: OnceLock<Vec<u8>> = OnceLock::new();
-    static CONTROLLER: OnceLock<Vec<u8>> = OnceLock::new();
-    let cell = if t.library == crate::targets::PLANT.library {
-        &PLANT
-    } else {
-        &CONTROLLER
-    };
-    cell.get_or_init(|| {
+    static STATES: [OnceLock<Vec<u8>>; crate::targets::TARGET_COUNT] =
+        [const { OnceLock::new() }; crate::targets::TARGET_COUNT];
+    let k = crate::TARGETS
+        .iter()
+        .position(|u| u.library == t.library)
+        .expect("one of TARGETS");
+    STATES[k].get_or_init(|| {
         let mut i = stepping(t, "sample");
         run(&mut i, t, 0, 1);
         saved_bytes(&mut i).expect("a state")

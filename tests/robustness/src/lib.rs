@@ -1,5 +1,5 @@
-//! The robustness suite: everything an FMI host can do wrong, done to both real FMUs
-//! (AerialArmPlant and AerialArmController) through their C ABI, i.e. their shared
+//! The robustness suite: everything an FMI host can do wrong, done to the real FMUs
+//! (AerialArmPlant, AerialArmController, AerialArmHoverController) through their C ABI, i.e. their shared
 //! libraries loaded with dlopen by `fmi_host`.
 //!
 //! The library holds the generic machinery and every list of cases; the test binaries in
@@ -22,7 +22,6 @@
 pub mod calls;
 pub mod cases;
 pub mod closed_loop;
-pub mod declarations;
 pub mod envelope;
 pub mod extremes;
 pub mod fuzz;
@@ -38,4 +37,4 @@ pub mod summary;
 pub mod targets;
 pub mod watchdog;
 
-pub use targets::{CONTROLLER, PLANT, TARGETS, Target};
+pub use targets::{CONTROLLER, HOVER, PLANT, TARGETS, Target};

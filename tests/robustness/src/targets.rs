@@ -3,7 +3,6 @@
 //! carry all of it: noise generators, sample-and-hold, a grasp event early in the run) and
 //! inputs that keep every variable moving, so a bit lost anywhere shows in the comparison.
 
-use crate::declarations::{controller, plant};
 use fmi_host::Fmu;
 use model_description::ModelDescription;
 use std::sync::OnceLock;
@@ -37,6 +36,7 @@ pub struct Target {
 
 static PLANT_FMU: OnceLock<Fmu> = OnceLock::new();
 static CONTROLLER_FMU: OnceLock<Fmu> = OnceLock::new();
+static HOVER_FMU: OnceLock<Fmu> = OnceLock::new();
 
 /// Hover thrust of the nominal plant: (m1 + mm + m2) g = 1.5 kg · 9.81 m/s².
 const HOVER_THRUST: f64 = 1.5 * 9.81;
@@ -66,8 +66,8 @@ use Value::{Boolean, Integer, Real};
 
 pub static PLANT: Target = Target {
     name: "AerialArmPlant",
-    library: "fmu_plant",
-    description: &plant::variables::DESCRIPTION,
+    library: "fmu_plant_cdylib",
+    description: &fmu_plant::variables::DESCRIPTION,
     step: 0.01,
     parameters: &[
         ("elastic_joint", Boolean(true)),
@@ -86,39 +86,62 @@ pub static PLANT: Target = Target {
     fmu: &PLANT_FMU,
 };
 
+/// The configuration of both controllers' runs: the grasp early, so short runs cross it.
+const CONTROLLER_PARAMETERS: &[(&str, Value)] = &[
+    ("elastic_joint", Boolean(true)),
+    ("known_object_mass", Boolean(true)),
+    ("trajectory", Integer(1)),
+    ("t_g", Real(0.045)),
+];
+
+/// The controller interface's inputs: the measured state, then the references.
+const CONTROLLER_INPUTS: &[&str] = &[
+    "x1",
+    "z1",
+    "theta1",
+    "theta12",
+    "theta1m",
+    "x1_dot",
+    "z1_dot",
+    "theta1_dot",
+    "theta12_dot",
+    "theta1m_dot",
+    "x1_ref",
+    "z1_ref",
+    "theta12_ref",
+];
+
 pub static CONTROLLER: Target = Target {
     name: "AerialArmController",
-    library: "fmu_controller",
-    description: &controller::variables::DESCRIPTION,
+    library: "fmu_controller_cdylib",
+    description: &fmu_controller::variables::DESCRIPTION,
     step: 0.01,
-    parameters: &[
-        ("elastic_joint", Boolean(true)),
-        ("known_object_mass", Boolean(true)),
-        ("trajectory", Integer(1)),
-        ("t_g", Real(0.045)),
-    ],
-    inputs: &[
-        "x1",
-        "z1",
-        "theta1",
-        "theta12",
-        "theta1m",
-        "x1_dot",
-        "z1_dot",
-        "theta1_dot",
-        "theta12_dot",
-        "theta1m_dot",
-        "x1_ref",
-        "z1_ref",
-        "theta12_ref",
-    ],
+    parameters: CONTROLLER_PARAMETERS,
+    inputs: CONTROLLER_INPUTS,
     signal: controller_signal,
     cheap_parameters: &[],
     fmu: &CONTROLLER_FMU,
 };
 
-/// Both FMUs, in report order.
-pub static TARGETS: [&Target; 2] = [&PLANT, &CONTROLLER];
+/// The near-hover LQR: the controller interface, so the controller's configuration and
+/// signal.
+pub static HOVER: Target = Target {
+    name: "AerialArmHoverController",
+    library: "fmu_hover_controller_cdylib",
+    description: &fmu_hover_controller::variables::DESCRIPTION,
+    step: 0.01,
+    parameters: CONTROLLER_PARAMETERS,
+    inputs: CONTROLLER_INPUTS,
+    signal: controller_signal,
+    cheap_parameters: &[],
+    fmu: &HOVER_FMU,
+};
+
+/// Every FMU, in report order.
+pub static TARGETS: [&Target; TARGET_COUNT] = [&PLANT, &CONTROLLER, &HOVER];
+
+/// How many FMUs the suite runs (the length of [`TARGETS`], for per-FMU tables).
+pub const TARGET_COUNT: usize = 3;
 
 impl Target {
     /// The FMU's shared library, loaded once per process.
@@ -134,7 +157,8 @@ impl Target {
         self.description.guid()
     }
 
-    /// The other FMU (for "a state or GUID of another FMU" cases).
+    /// Another FMU (for "a state or GUID of another FMU" cases): the plant's is the
+    /// controller, every controller's the plant.
     pub fn other(&self) -> &'static Target {
         if std::ptr::eq(self, &PLANT) {
             &CONTROLLER

@@ -8,4 +8,3 @@ mod hod_vs_simulation;
 mod hold_shape;
 mod sampled;
 mod sim;
-mod timing;

@@ -106,8 +106,6 @@ pub struct Record {
     pub t: Vec<f64>,
     pub e: Vec<[f64; 3]>,
     pub u: Vec<[f64; 3]>,
-    /// The measurements the controller saw (for replaying it in the timing test).
-    pub meas: Vec<[f64; 10]>,
     pub warnings: Vec<String>,
     /// Why the run stopped early (a diverged loop), if it did.
     pub failed: Option<String>,
@@ -169,7 +167,6 @@ pub fn run_coupled(
         t: Vec::with_capacity(steps),
         e: Vec::with_capacity(steps),
         u: Vec::with_capacity(steps),
-        meas: Vec::with_capacity(steps),
         warnings: Vec::new(),
         failed: None,
     };
@@ -194,7 +191,6 @@ pub fn run_coupled(
             out.y_d[i] - truth[[0, 1, THETA12][i]]
         }));
         rec.u.push(out.u);
-        rec.meas.push(meas);
         ctrl.step(t, h, &meas, &r).unwrap();
         rec.warnings.extend(ctrl.take_warning());
         let u = if one_step_late {

@@ -1,47 +1,13 @@
-//! AerialArmPlantPassThrough: AerialArmPlant's own variable declaration (included from
-//! its crate, so names, types, value references, bounds and counts are the same by
+//! AerialArmPlantPassThrough: AerialArmPlant's own variable declaration (the model crate's
+//! table, so names, types, value references, bounds and counts are the same by
 //! construction) around the pass-through model. Only the model identifier, and so the GUID,
 //! differ.
 
-#[path = "../.."]
-mod shared {
-    pub mod pass_through;
-}
-
-/// The real FMU's declaration, compiled here from its source (linking the real FMU's crate
-/// would bring its FMI symbols along and clash with this crate's).
-#[path = "../../../../fmu_plant/src"]
-pub mod declared {
-    pub mod variables;
-}
-
-use model_description::{ModelDescription, ModelInfo};
-use shared::pass_through::{Declaration, PassThrough};
-
-static INFO: ModelInfo = ModelInfo {
-    model_name: "AerialArmPlantPassThrough",
-    model_identifier: "AerialArmPlantPassThrough",
-    description: "Benchmark-only: AerialArmPlant's variables, no model (a host's floor)",
-    ..declared::variables::INFO
-};
-
-static DESCRIPTION: ModelDescription = ModelDescription {
-    info: &INFO,
-    variables: declared::variables::DESCRIPTION.variables,
-};
-
-pub fn description() -> &'static ModelDescription {
-    &DESCRIPTION
-}
-
-pub struct PlantDeclaration;
-
-impl Declaration for PlantDeclaration {
-    fn description() -> &'static ModelDescription {
-        &DESCRIPTION
-    }
-}
-
-pub type PlantPassThrough = PassThrough<PlantDeclaration>;
+passthrough_kit::pass_through_fmu!(
+    PlantPassThrough,
+    fmu_plant::variables,
+    "AerialArmPlantPassThrough",
+    "Benchmark-only: AerialArmPlant's variables, no model (a host's floor)"
+);
 
 fmi_export::export_fmu!(PlantPassThrough);
