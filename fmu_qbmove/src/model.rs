@@ -3,7 +3,7 @@
 //! All physics lives in `aerial_arm::qbmove`; this file maps the variable table of
 //! `variables.rs` to the device's parameters, command and shaft, and back.
 
-use aerial_arm::qbmove::{Command, Qbmove, QbmoveParams, Springs};
+use aerial_arm::qbmove::{Command, EncoderNoise, Qbmove, QbmoveParams, Springs};
 use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
@@ -37,6 +37,15 @@ pub fn params_from(values: &Values) -> QbmoveParams {
         rate_meas: real(values, vr::RATE_MEAS),
         max_step: real(values, vr::INTEGRATION_STEP),
     }
+}
+
+/// The encoders' noise in `values`: Table II's levels, switched and seeded as the plant's
+/// (the seed's 32 bits, as the plant reads its `noise_seed`).
+pub fn noise_from(values: &Values) -> EncoderNoise {
+    EncoderNoise::table_two(
+        values.booleans[vr::NOISE_ENABLED as usize],
+        u64::from(values.integers[vr::NOISE_SEED as usize] as u32),
+    )
 }
 
 /// The command on the inputs, by `command_mode`; an unknown mode is an error naming it.
@@ -91,6 +100,9 @@ fn write_outputs(device: &Qbmove, values: &mut Values) {
         (vr::MOTOR_1_MEAS, meas[0]),
         (vr::MOTOR_2_MEAS, meas[1]),
         (vr::SHAFT_MEAS, meas[2]),
+        (vr::MOTOR_1_DOT_MEAS, meas[3]),
+        (vr::MOTOR_2_DOT_MEAS, meas[4]),
+        (vr::SHAFT_DOT_MEAS, meas[5]),
         (vr::MOTOR_1, theta[0]),
         (vr::MOTOR_2, theta[1]),
         (vr::MOTOR_1_DOT, omega[0]),
@@ -120,8 +132,14 @@ impl FmuModel for QbmoveFmu {
     ) -> Result<(), ModelError> {
         let params = params_from(values);
         let command = command_from(values).map_err(ModelError)?;
-        let (q, _) = shaft(values);
-        let device = Qbmove::new(params, command, q, start_time).map_err(ModelError)?;
+        let device = Qbmove::with_encoders(
+            params,
+            noise_from(values),
+            command,
+            shaft(values),
+            start_time,
+        )
+        .map_err(ModelError)?;
         let (lo, hi) = params.stiffness_range();
         log.log_fmt(
             Severity::Event,

@@ -2,6 +2,7 @@
 //! named in [`vr`]. The shaft is the link's joint, so the device reads the plant's θ12 and θ1
 //! (names as the plant's outputs, to wire one to one) and works on q = θ12 − θ1.
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::qbmove::command::MOTOR_REF_MAX;
@@ -15,7 +16,7 @@ use model_description::{ModelDescription, ModelInfo, Variable};
 /// The inputs the shaft's torque and stiffness depend on directly.
 const SHAFT: &[&str] = &["theta12", "theta1"];
 
-static VARIABLES: [Variable; 35] = [
+static VARIABLES: [Variable; 40] = [
     input(
         "motor_ref_1",
         vr::MOTOR_REF_1,
@@ -85,65 +86,77 @@ static VARIABLES: [Variable; 35] = [
         "N.m",
         "Torque of the springs on the output shaft (on the link; the plant reacts it on the PVTOL)",
     )
-    .depends_on(SHAFT),
+    .depends_on(SHAFT)
+    .initial_depends_on(knowns::TAU_JOINT),
     output(
         "joint_stiffness",
         vr::JOINT_STIFFNESS,
         "N.m/rad",
         "Stiffness -d tau_joint / d q at the shaft's angle",
     )
-    .depends_on(SHAFT),
+    .depends_on(SHAFT)
+    .initial_depends_on(knowns::JOINT_STIFFNESS),
     output(
         "motor_1_meas",
         vr::MOTOR_1_MEAS,
         "rad",
         "Motor 1 encoder, sampled at rate_meas",
-    ),
+    )
+    .initial_depends_on(knowns::MOTOR_1_MEAS),
     output(
         "motor_2_meas",
         vr::MOTOR_2_MEAS,
         "rad",
         "Motor 2 encoder, sampled at rate_meas",
-    ),
+    )
+    .initial_depends_on(knowns::MOTOR_2_MEAS),
     output(
         "shaft_meas",
         vr::SHAFT_MEAS,
         "rad",
         "Output-shaft encoder (theta12 - theta1), sampled at rate_meas",
-    ),
-    output("motor_1", vr::MOTOR_1, "rad", "Motor 1 angle (true)"),
-    output("motor_2", vr::MOTOR_2, "rad", "Motor 2 angle (true)"),
+    )
+    .initial_depends_on(knowns::SHAFT_MEAS),
+    output("motor_1", vr::MOTOR_1, "rad", "Motor 1 angle (true)")
+        .initial_depends_on(knowns::MOTOR_1),
+    output("motor_2", vr::MOTOR_2, "rad", "Motor 2 angle (true)")
+        .initial_depends_on(knowns::MOTOR_2),
     output(
         "motor_1_dot",
         vr::MOTOR_1_DOT,
         "rad/s",
         "Motor 1 rate (true)",
-    ),
+    )
+    .initial_depends_on(knowns::AT_REST),
     output(
         "motor_2_dot",
         vr::MOTOR_2_DOT,
         "rad/s",
         "Motor 2 rate (true)",
-    ),
+    )
+    .initial_depends_on(knowns::AT_REST),
     output(
         "motor_torque_1",
         vr::MOTOR_TORQUE_1,
         "N.m",
         "Motor 1 torque from its PD loop, after the limit",
-    ),
+    )
+    .initial_depends_on(knowns::AT_REST),
     output(
         "motor_torque_2",
         vr::MOTOR_TORQUE_2,
         "N.m",
         "Motor 2 torque from its PD loop, after the limit",
-    ),
+    )
+    .initial_depends_on(knowns::AT_REST),
     output(
         "deflection",
         vr::DEFLECTION,
         "rad",
         "Shaft angle minus the motors' mean: the deflection from the equilibrium",
     )
-    .depends_on(SHAFT),
+    .depends_on(SHAFT)
+    .initial_depends_on(knowns::DEFLECTION),
     non_negative(
         "spring_k1",
         vr::SPRING_K1,
@@ -237,6 +250,33 @@ static VARIABLES: [Variable; 35] = [
         "0: motor_ref_1/2; 1: theta_eq + preset (motors at theta_eq +/- preset, as the \
          firmware maps them); 2: theta_eq + stiffness_ref",
     ),
+    output(
+        "motor_1_dot_meas",
+        vr::MOTOR_1_DOT_MEAS,
+        "rad/s",
+        "Motor 1 rate encoder, sampled at rate_meas",
+    )
+    .initial_depends_on(knowns::MOTOR_DOT_MEAS),
+    output(
+        "motor_2_dot_meas",
+        vr::MOTOR_2_DOT_MEAS,
+        "rad/s",
+        "Motor 2 rate encoder, sampled at rate_meas",
+    )
+    .initial_depends_on(knowns::MOTOR_DOT_MEAS),
+    output(
+        "shaft_dot_meas",
+        vr::SHAFT_DOT_MEAS,
+        "rad/s",
+        "Output-shaft rate (theta12_dot - theta1_dot), sampled at rate_meas",
+    )
+    .initial_depends_on(knowns::SHAFT_DOT_MEAS),
+    Variable::boolean_parameter("noise_enabled", vr::NOISE_ENABLED, false).describe(
+        "Add Gaussian noise to the *_meas outputs (Table II's encoder levels: 3-sigma \
+         0.001 rad on the angles, 0.002 rad/s on the rates)",
+    ),
+    Variable::integer_parameter("noise_seed", vr::NOISE_SEED, 0)
+        .describe("Seed of the encoders' noise: same seed, same noise"),
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

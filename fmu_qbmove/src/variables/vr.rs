@@ -38,6 +38,14 @@ pub const TAU_MAX_MOTOR: u32 = 30;
 pub const PRESET_MAX: u32 = 31;
 pub const RATE_MEAS: u32 = 32;
 pub const INTEGRATION_STEP: u32 = 33;
+// Reals: the encoders' rates.
+pub const MOTOR_1_DOT_MEAS: u32 = 34;
+pub const MOTOR_2_DOT_MEAS: u32 = 35;
+pub const SHAFT_DOT_MEAS: u32 = 36;
 
 // Integers.
 pub const COMMAND_MODE: u32 = 0;
+pub const NOISE_SEED: u32 = 1;
+
+// Booleans.
+pub const NOISE_ENABLED: u32 = 0;
