@@ -4,6 +4,7 @@
 //! QbmoveVSA's inputs of those names, and `theta1m_meas`, `theta1m_dot_meas` to the
 //! controller's.
 
+mod knowns;
 pub mod vr;
 
 use aerial_arm::qbmove::bridge::{
@@ -39,39 +40,45 @@ static VARIABLES: [Variable; 23] = [
         "rad",
         "The Qbmove's equilibrium reference (relative), servo lag inverted",
     )
-    .depends_on(&["tau", "theta12", "theta1", "theta12_dot", "theta1_dot"]),
+    .depends_on(&["tau", "theta12", "theta1", "theta12_dot", "theta1_dot"])
+    .initial_depends_on(knowns::THETA_EQ),
     output(
         "stiffness_ref",
         vr::STIFFNESS_REF,
         "N.m/rad",
         "The Qbmove's stiffness command: stiffness_setting",
-    ),
+    )
+    .initial_depends_on(knowns::STIFFNESS_REF),
     output(
         "theta1m_meas",
         vr::THETA1M_MEAS,
         "rad",
         "The believed rotor's angle (absolute), for the controller",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_MEAS),
     output(
         "theta1m_dot_meas",
         vr::THETA1M_DOT_MEAS,
         "rad/s",
         "The believed rotor's rate, for the controller",
-    ),
+    )
+    .initial_depends_on(knowns::THETA1M_DOT_MEAS),
     output(
         "tau_model",
         vr::TAU_MODEL,
         "N.m",
         "The torque the believed model puts on the link, ke (theta1m - theta12)",
     )
-    .depends_on(&["theta12"]),
+    .depends_on(&["theta12"])
+    .initial_depends_on(knowns::TAU_MODEL),
     output(
         "equilibrium",
         vr::EQUILIBRIUM,
         "rad",
         "The device equilibrium that realizes tau_model (before the servo inversion)",
     )
-    .depends_on(&["theta1", "theta12_dot", "theta1_dot"]),
+    .depends_on(&["theta1", "theta12_dot", "theta1_dot"])
+    .initial_depends_on(knowns::EQUILIBRIUM),
     non_negative(
         "ke",
         vr::KE,
@@ -146,7 +153,8 @@ static VARIABLES: [Variable; 23] = [
         "N.m",
         "PVTOL torque for the plant: u_r - tau + tau_joint (the model's rotor reaction)",
     )
-    .depends_on(&["u_r", "tau", "tau_joint"]),
+    .depends_on(&["u_r", "tau", "tau_joint"])
+    .initial_depends_on(knowns::U_R_PLANT),
 ];
 
 pub static INFO: ModelInfo = ModelInfo {
