@@ -4,16 +4,23 @@ initialization (what OMSimulator reports when the lists are missing)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 from conftest import _ensure_built
-from aerialarm import CONTROLLER_FMU, PLANT_FMU
+from aerialarm import CONTROLLER_FMU, FMU_DIR, PLANT_FMU
 from aerialarm.hosts import HOVER_CONTROLLER_FMU, HOVER_SSP, SSP
 from aerialarm.hosts.system_file import read
 
-FMUS = [PLANT_FMU, CONTROLLER_FMU, HOVER_CONTROLLER_FMU]
+#: The Qbmove system (docs/qbmove.md) and the units it adds: the 3D plant, the Plane-B
+#: controller, the device and the bridge.
+QBMOVE_SSP = FMU_DIR / "AerialArm3DQbmove.ssp"
+FMUS = [PLANT_FMU, CONTROLLER_FMU, HOVER_CONTROLLER_FMU] + [
+    FMU_DIR / f"{name}.fmu" for name in
+    ("AerialArm3DPlant", "PlaneBHoverController", "QbmoveVSA", "TorqueToPositionBridge")]
 
 
 def initial_dependencies(fmu) -> dict[str, list[str] | None]:
@@ -49,11 +56,11 @@ def test_the_plants_initial_measurements_do_not_depend_on_its_inputs():
             assert not inputs & set(knowns), name
 
 
-@pytest.mark.parametrize("ssp", [SSP, HOVER_SSP], ids=lambda p: p.stem)
+@pytest.mark.parametrize("ssp", [SSP, HOVER_SSP, QBMOVE_SSP], ids=lambda p: p.stem)
 def test_the_closed_loop_has_no_algebraic_loop_at_initialization(ssp):
     system = read(_ensure_built(ssp))
-    sources = {"plant": PLANT_FMU,
-               "controller": CONTROLLER_FMU if ssp == SSP else HOVER_CONTROLLER_FMU}
+    # Every component's FMU is the build's file of the same name (the archives ship those).
+    sources = {name: FMU_DIR / Path(c.source).name for name, c in system.components.items()}
     # Edges known -> unknown inside each FMU, and output -> input along each connection.
     edges: dict[tuple[str, str], set[tuple[str, str]]] = {}
     for component, fmu in sources.items():
