@@ -192,14 +192,7 @@ impl Controller {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!("step size h = {h} s must be positive and finite"));
         }
-        let substeps = tg::substeps(h, self.tg_lambda_max);
-        if substeps > tg::MAX_SUBSTEPS {
-            return Err(format!(
-                "a communication step of h = {h} s needs {substeps:.3e} trajectory-generator \
-                 substeps; at most {:e} are allowed per call (use shorter steps)",
-                tg::MAX_SUBSTEPS
-            ));
-        }
+        tg::check_substeps(h, self.tg_lambda_max)?;
         let out = self.law(t, meas, refs)?;
         self.note_singularity(t, &out);
         let post_grasp = self.post_grasp(t);

@@ -41,6 +41,19 @@ pub fn substeps(h: f64, lambda_max: f64) -> f64 {
 /// A step needing more substeps than this is refused rather than run for hours.
 pub const MAX_SUBSTEPS: f64 = 1e8;
 
+/// `Err` with the message both controllers return when a step of `h` would need more than
+/// [`MAX_SUBSTEPS`] substeps (fast TG poles, a long step).
+pub fn check_substeps(h: f64, lambda_max: f64) -> Result<(), String> {
+    let substeps = substeps(h, lambda_max);
+    if substeps > MAX_SUBSTEPS {
+        return Err(format!(
+            "a communication step of h = {h} s needs {substeps:.3e} trajectory-generator \
+             substeps; at most {MAX_SUBSTEPS:e} are allowed per call (use shorter steps)"
+        ));
+    }
+    Ok(())
+}
+
 pub fn advance(
     c: &[[f64; 4]; 3],
     lambda_max: f64,

@@ -136,14 +136,7 @@ impl HoverController {
     /// refused, as the exact-linearizing controller refuses it, instead of running for hours
     /// (the robustness suite's finite extremes found it).
     pub fn step(&mut self, t: f64, h: f64, refs: &[f64; 3]) -> Result<(), String> {
-        let substeps = tg::substeps(h, self.tg_lambda_max);
-        if substeps > tg::MAX_SUBSTEPS {
-            return Err(format!(
-                "a communication step of h = {h} s needs {substeps:.3e} trajectory-generator \
-                 substeps; at most {:e} are allowed per call (use shorter steps)",
-                tg::MAX_SUBSTEPS
-            ));
-        }
+        tg::check_substeps(h, self.tg_lambda_max)?;
         let base = &self.config.base;
         tg::advance(
             &self.tg_coefficients,

@@ -81,7 +81,7 @@ fn a_serialized_controller_continues_bit_for_bit() {
     let config = hover_config(true, Trajectory::Oscillation);
     let mut a = HoverController::new(config, 0.0, &[0.0; 3]).unwrap();
     for k in 0..500 {
-        a.step(k as f64 * H, H, &[0.0; 3]);
+        a.step(k as f64 * H, H, &[0.0; 3]).unwrap();
     }
     let bytes = postcard::to_allocvec(&a).unwrap();
     let mut b: HoverController = postcard::from_bytes(&bytes).unwrap();
@@ -89,7 +89,7 @@ fn a_serialized_controller_continues_bit_for_bit() {
     for k in 500..900 {
         let t = k as f64 * H;
         assert_eq!(a.outputs(t, &meas).unwrap(), b.outputs(t, &meas).unwrap());
-        a.step(t, H, &[0.0; 3]);
-        b.step(t, H, &[0.0; 3]);
+        a.step(t, H, &[0.0; 3]).unwrap();
+        b.step(t, H, &[0.0; 3]).unwrap();
     }
 }
