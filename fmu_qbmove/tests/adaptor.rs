@@ -131,3 +131,66 @@ fn the_encoders_sample_at_500_hz() {
     }
     assert_eq!(changed, vec![2, 4, 6, 8, 10]);
 }
+
+/// After 0.1 s of a moving link, with the noise off (`None`) or on with a seed: the six
+/// encoders, the true motor state with the shaft's torque and deflection, the stiffness.
+fn encoders_after_a_swing(noise: Option<i32>) -> ([f64; 6], [f64; 6], f64) {
+    const MEAS: [&str; 6] = [
+        "motor_1_meas",
+        "motor_2_meas",
+        "shaft_meas",
+        "motor_1_dot_meas",
+        "motor_2_dot_meas",
+        "shaft_dot_meas",
+    ];
+    let mut values = start();
+    if let Some(seed) = noise {
+        values.booleans[vr("noise_enabled")] = true;
+        values.integers[vr("noise_seed")] = seed;
+    }
+    let mut fmu = initialized(&mut values).unwrap();
+    let mut log = Recorder::default();
+    for k in 0..100 {
+        let t = k as f64 * 1e-3;
+        set(&mut values, "theta12", 0.05 * (20.0 * t).sin());
+        set(&mut values, "theta12_dot", (20.0 * t).cos());
+        fmu.do_step(&mut values, t, 1e-3, &mut log).unwrap();
+    }
+    (
+        MEAS.map(|n| get(&values, n)),
+        [
+            "motor_1",
+            "motor_2",
+            "motor_1_dot",
+            "motor_2_dot",
+            "tau_joint",
+            "deflection",
+        ]
+        .map(|n| get(&values, n)),
+        get(&values, "joint_stiffness"),
+    )
+}
+
+#[test]
+fn the_encoder_noise_is_switched_and_seeded_and_leaves_the_device_alone() {
+    let (plain, truth, stiffness) = encoders_after_a_swing(None);
+    let (a, truth_a, stiffness_a) = encoders_after_a_swing(Some(5));
+    let (b, _, _) = encoders_after_a_swing(Some(5));
+    let (c, _, _) = encoders_after_a_swing(Some(6));
+    // Off (the default): the noiseless encoders, which sample the true motor state.
+    assert_eq!(plain[3], truth[2]);
+    // On: the device itself is untouched bit for bit, every encoder reads differently, by
+    // a few σ at most (Table II: σ = 0.001/3 rad, 0.002/3 rad/s; 6σ is never reached in
+    // practice: probability 2e-9 per draw).
+    assert_eq!((truth, stiffness), (truth_a, stiffness_a));
+    for i in 0..6 {
+        let sigma = if i < 3 { 0.001 / 3.0 } else { 0.002 / 3.0 };
+        assert!(
+            a[i] != plain[i] && (a[i] - plain[i]).abs() < 6.0 * sigma,
+            "{i}"
+        );
+    }
+    // Same seed, same draws; another seed, other draws.
+    assert_eq!(a, b);
+    assert!(a.iter().zip(&c).all(|(x, y)| x != y));
+}
