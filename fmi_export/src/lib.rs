@@ -1,7 +1,8 @@
 //! The generic FMI 2.0 Co-Simulation layer shared by every FMU of this project.
 //!
-//! A model is a safe Rust type implementing [`FmuModel`]; an FMU crate declares its
-//! variables in a static table and writes `fmi_export::export_fmu!(MyModel);` once. The
+//! A model is a safe Rust type implementing [`FmuModel`]; an FMU's model crate declares its
+//! variables in a static table, and its thin cdylib crate writes
+//! `fmi_export::export_fmu!(MyModel);` once (docs/adding-an-fmu.md). The
 //! layer then provides every FMI 2.0 common and Co-Simulation function, and checks, for
 //! every call: the state machine ([`state_machine::TABLE`]), pointers, value references and
 //! types, settability per state, values (finite, within min/max), step times, that every
