@@ -307,7 +307,16 @@ fn check_values(values: &Values, d: &ModelDescription) -> Result<(), StateError>
 /// Safe for any input (a fuzz target's entry point).
 pub fn decode_state<M: FmuModel>(bytes: &[u8]) -> Result<Snapshot<M>, StateError> {
     let description = M::description();
-    decode(bytes, &description.guid(), description)
+    checked(decode(bytes, &description.guid(), description)?)
+}
+
+/// A decoded snapshot whose model also passes its own [`FmuModel::check_restored`].
+pub(crate) fn checked<M: FmuModel>(snapshot: Snapshot<M>) -> Result<Snapshot<M>, StateError> {
+    snapshot
+        .model
+        .check_restored()
+        .map_err(StateError::Inconsistent)?;
+    Ok(snapshot)
 }
 
 #[cfg(test)]

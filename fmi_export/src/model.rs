@@ -140,4 +140,13 @@ pub trait FmuModel: Sized + Send + Serialize + DeserializeOwned + 'static {
         h: f64,
         log: &mut dyn Log,
     ) -> Result<(), ModelError>;
+
+    /// A state restored from bytes (`fmi2DeSerializeFMUstate`, [`crate::decode_state`])
+    /// has passed the envelope's checks and every variable's declared range, but the model's
+    /// own fields came from the bytes too. Refuse what initialization could never have
+    /// produced (a sensor clock past its rate bound, an integration step outside its range),
+    /// so that a doctored state is an `fmi2Error`, not a step that runs for hours.
+    fn check_restored(&self) -> Result<(), String> {
+        Ok(())
+    }
 }

@@ -126,6 +126,10 @@ impl FmuModel for PlantFmu {
         PlantFmu { plant: None }
     }
 
+    fn check_restored(&self) -> Result<(), String> {
+        self.plant.as_ref().map_or(Ok(()), Plant::check_restored)
+    }
+
     fn initialize(
         &mut self,
         values: &mut Values,

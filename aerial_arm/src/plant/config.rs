@@ -216,7 +216,7 @@ impl SensorConfig {
         }
     }
 
-    fn validate(&self) -> Result<(), String> {
+    pub(crate) fn validate(&self) -> Result<(), String> {
         finite(&[("rate_pos", self.rate_pos), ("rate_att", self.rate_att)])?;
         if self.sampling_enabled {
             for (name, rate) in [("rate_pos", self.rate_pos), ("rate_att", self.rate_att)] {

@@ -111,6 +111,36 @@ impl Sensors {
         sensors
     }
 
+    /// For a state restored from bytes at `time`: the configuration is valid, each clock has
+    /// the rate `new` derives from it, and its next instant is the first after `time`, as
+    /// `fire` leaves it. Otherwise a doctored clock (a rate of 1e300 Hz, an instant far
+    /// behind the time) would make `fire` and the integrator take samples without end.
+    pub fn check_restored(&self, time: f64) -> Result<(), String> {
+        self.config.validate()?;
+        let rates = match (self.config.sampling_enabled, self.config.noise_enabled) {
+            (true, _) => (self.config.rate_pos, self.config.rate_att),
+            (false, true) => (NOISE_REDRAW_RATE, NOISE_REDRAW_RATE),
+            (false, false) => (0.0, 0.0),
+        };
+        for (name, clock, rate) in [
+            ("position", &self.position_clock, rates.0),
+            ("attitude", &self.attitude_clock, rates.1),
+        ] {
+            let fresh = Clock::new(rate, time);
+            if clock.rate.to_bits() != rate.to_bits() || clock.next_k.abs_diff(fresh.next_k) > 1 {
+                return Err(format!(
+                    "the {name} sensors' clock ({} Hz, sample {}) does not belong to a run at \
+                     t = {time} s with {rate} Hz",
+                    clock.rate, clock.next_k
+                ));
+            }
+        }
+        if !self.held.iter().chain(&self.noise).all(|x| x.is_finite()) {
+            return Err("the sensors' held samples are not finite".to_string());
+        }
+        Ok(())
+    }
+
     /// The earliest instant not yet taken (+∞ if none), where the integrator must stop.
     #[inline]
     pub fn next_instant(&self) -> f64 {
@@ -207,5 +237,47 @@ fn sample(
         if config.noise_enabled {
             noise[i] = gaussian(rng, config.sigma[i]);
         }
+    }
+}
+
+#[cfg(test)]
+mod restored_tests {
+    use super::*;
+
+    fn sampled() -> Sensors {
+        let mut config = SensorConfig::ideal();
+        config.sampling_enabled = true;
+        config.noise_enabled = true;
+        let mut sensors = Sensors::new(config, true, 0.0, &[0.1; 10]);
+        // As a run leaves them after 0.25 s of 1 ms steps.
+        for k in 1..=250 {
+            sensors.fire(k as f64 * 1e-3, &[0.2; 10]);
+        }
+        sensors
+    }
+
+    #[test]
+    fn the_sensors_of_a_real_run_pass() {
+        assert_eq!(sampled().check_restored(0.25), Ok(()));
+    }
+
+    #[test]
+    fn a_doctored_clock_or_sample_is_refused() {
+        let mut fast = sampled();
+        fast.attitude_clock.rate = 1e300;
+        assert!(fast.check_restored(0.25).unwrap_err().contains("attitude"));
+        let mut behind = sampled();
+        behind.position_clock.next_k = 0;
+        assert!(
+            behind
+                .check_restored(0.25)
+                .unwrap_err()
+                .contains("position")
+        );
+        // The right clocks, but for another time.
+        assert!(sampled().check_restored(100.0).is_err());
+        let mut held = sampled();
+        held.held[3] = f64::NAN;
+        assert!(held.check_restored(0.25).is_err());
     }
 }

@@ -118,6 +118,24 @@ impl Plant {
         self.external.is_some()
     }
 
+    /// For a plant restored from bytes: what [`Plant::new`] and the steps could have produced
+    /// (a valid configuration and parameters, a finite state and time, sensor clocks that
+    /// belong to that time), naming what is not. See `FmuModel::check_restored`.
+    pub fn check_restored(&self) -> Result<(), String> {
+        self.config.validate()?;
+        self.params.validate()?;
+        let numbers = self.q.iter().chain(&self.qd).chain(&self.applied);
+        if !(self.time.is_finite() && numbers.copied().all(f64::is_finite)) {
+            return Err("the plant's time, state or applied inputs are not finite".to_string());
+        }
+        if let Some(joint) = &self.external
+            && !(joint.stiffness >= 0.0 && joint.stiffness.is_finite() && joint.q_start.is_finite())
+        {
+            return Err("the external joint's stiffness or start angle is not valid".to_string());
+        }
+        self.sensors.check_restored(self.time)
+    }
+
     /// The parameters the equations of motion use now: [`Plant::params`], or in the
     /// external-joint mode the same with no rotor (Case-R, Jm = 0).
     pub fn dynamics_params(&self) -> Params {

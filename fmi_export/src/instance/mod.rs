@@ -165,7 +165,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn decode_state(&self, bytes: &[u8]) -> Result<fmu_state::Snapshot<M>, StateError> {
-        fmu_state::decode(bytes, &self.guid, M::description())
+        fmu_state::checked(fmu_state::decode(bytes, &self.guid, M::description())?)
     }
 
     /// `fmi2SetFMUstate`: everything, including the state-machine state, becomes what it was
