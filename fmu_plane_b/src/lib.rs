@@ -7,5 +7,3 @@ pub mod model;
 pub mod variables;
 
 pub use model::PlaneBFmu;
-
-fmi_export::export_fmu!(PlaneBFmu);

@@ -7,5 +7,3 @@ pub mod model;
 pub mod variables;
 
 pub use model::Plant3Fmu;
-
-fmi_export::export_fmu!(Plant3Fmu);

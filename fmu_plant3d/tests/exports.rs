@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 
 #[test]
 fn the_library_exports_exactly_the_fmi_functions() {
-    let path = cdylib_path("fmu_plant3d").expect("cargo builds the cdylib before the tests");
+    let path = cdylib_path("fmu_plant3d_cdylib").expect("cargo builds the cdylib before the tests");
     let exported = exported_symbols(&path).unwrap();
     let expected: BTreeSet<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
     assert_eq!(exported, expected, "{}", path.display());
@@ -16,7 +16,7 @@ fn the_library_exports_exactly_the_fmi_functions() {
 
 #[test]
 fn the_library_accepts_the_guid_of_its_model_description_and_no_other() {
-    let fmu = Fmu::load(cdylib_path("fmu_plant3d").unwrap()).unwrap();
+    let fmu = Fmu::load(cdylib_path("fmu_plant3d_cdylib").unwrap()).unwrap();
     let xml = Plant3Fmu::description().to_xml();
     let guid = Plant3Fmu::description().guid();
     assert!(xml.contains(&format!("guid=\"{guid}\"")));

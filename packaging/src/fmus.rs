@@ -31,12 +31,12 @@ pub const FMUS: &[Fmu] = &[
         model_identifier: "AerialArmHoverController",
     },
     Fmu {
-        package: "fmu_plant3d",
+        package: "fmu_plant3d_cdylib",
         describe_bin: "aerial_arm_3d_plant_describe",
         model_identifier: "AerialArm3DPlant",
     },
     Fmu {
-        package: "fmu_plane_b",
+        package: "fmu_plane_b_cdylib",
         describe_bin: "plane_b_hover_controller_describe",
         model_identifier: "PlaneBHoverController",
     },
