@@ -27,6 +27,17 @@ class FmuCrashed(UserError, RuntimeError):
         self.how = how
 
 
+def _portable(error: BaseException, why: Exception) -> BaseException:
+    """An error that crosses the pipe in place of one pickle refused: an FMU's error stays
+    an FmuError with its message and status (what callers catch); anything else becomes a
+    RuntimeError that says what it was and why it could not be sent as it was."""
+    from .fmu import FmuError
+
+    if isinstance(error, FmuError):
+        return FmuError(str(error), getattr(error, "status", None))
+    return RuntimeError(f"{type(error).__name__}: {error} (not picklable: {why})")
+
+
 def _describe(status: int) -> str:
     if os.WIFSIGNALED(status):
         number = os.WTERMSIG(status)
@@ -54,9 +65,8 @@ def run_in_child(function, *args):
             except BaseException as error:  # noqa: BLE001 - everything goes to the parent
                 try:
                     payload = pickle.dumps((False, error))
-                except Exception:
-                    payload = pickle.dumps((False, RuntimeError(f"{type(error).__name__}: "
-                                                                f"{error}")))
+                except Exception as why:  # noqa: BLE001 - the parent still gets the error
+                    payload = pickle.dumps((False, _portable(error, why)))
             with os.fdopen(write_end, "wb") as pipe:
                 pipe.write(payload)
         finally:
