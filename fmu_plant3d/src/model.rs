@@ -154,6 +154,10 @@ impl FmuModel for Plant3Fmu {
         Plant3Fmu { plant: None }
     }
 
+    fn check_restored(&self) -> Result<(), String> {
+        self.plant.as_ref().map_or(Ok(()), Plant3::check_restored)
+    }
+
     fn initialize(
         &mut self,
         values: &mut Values,

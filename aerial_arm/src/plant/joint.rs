@@ -28,6 +28,15 @@ pub struct ExternalJoint {
 }
 
 impl ExternalJoint {
+    /// For a state restored from bytes: what `step_joint` could have left.
+    pub fn check_restored(&self) -> Result<(), String> {
+        if self.stiffness >= 0.0 && self.stiffness.is_finite() && self.q_start.is_finite() {
+            Ok(())
+        } else {
+            Err("the external joint's stiffness or start angle is not valid".to_string())
+        }
+    }
+
     /// The relative joint angle θ12 − θ1 of the configuration `q`.
     #[inline]
     pub fn relative(q: &[f64; 5]) -> f64 {

@@ -87,13 +87,7 @@ impl Sensors {
         start_time: f64,
         truth: &[f64; 10],
     ) -> Self {
-        // Sampling on: the configured rates. Sampling off with noise: the noise alone is
-        // redrawn on the 1 kHz grid. Neither: no instants at all, the truth passes through.
-        let (rate_pos, rate_att) = match (config.sampling_enabled, config.noise_enabled) {
-            (true, _) => (config.rate_pos, config.rate_att),
-            (false, true) => (NOISE_REDRAW_RATE, NOISE_REDRAW_RATE),
-            (false, false) => (0.0, 0.0),
-        };
+        let (rate_pos, rate_att) = clock_rates(&config);
         let position_rng = noise_stream(config.seed, 0);
         let attitude_rng = noise_stream(config.seed, 1);
         let mut sensors = Sensors {
@@ -117,11 +111,7 @@ impl Sensors {
     /// behind the time) would make `fire` and the integrator take samples without end.
     pub fn check_restored(&self, time: f64) -> Result<(), String> {
         self.config.validate()?;
-        let rates = match (self.config.sampling_enabled, self.config.noise_enabled) {
-            (true, _) => (self.config.rate_pos, self.config.rate_att),
-            (false, true) => (NOISE_REDRAW_RATE, NOISE_REDRAW_RATE),
-            (false, false) => (0.0, 0.0),
-        };
+        let rates = clock_rates(&self.config);
         for (name, clock, rate) in [
             ("position", &self.position_clock, rates.0),
             ("attitude", &self.attitude_clock, rates.1),
@@ -202,6 +192,17 @@ impl Sensors {
             &mut self.held,
             &mut self.noise,
         );
+    }
+}
+
+/// The (position, attitude) clocks' rates for `config`. Sampling on: the configured rates.
+/// Sampling off with noise: the noise alone is redrawn on the 1 kHz grid. Neither: no
+/// instants at all, the truth passes through.
+fn clock_rates(config: &SensorConfig) -> (f64, f64) {
+    match (config.sampling_enabled, config.noise_enabled) {
+        (true, _) => (config.rate_pos, config.rate_att),
+        (false, true) => (NOISE_REDRAW_RATE, NOISE_REDRAW_RATE),
+        (false, false) => (0.0, 0.0),
     }
 }
 

@@ -128,10 +128,8 @@ impl Plant {
         if !(self.time.is_finite() && numbers.copied().all(f64::is_finite)) {
             return Err("the plant's time, state or applied inputs are not finite".to_string());
         }
-        if let Some(joint) = &self.external
-            && !(joint.stiffness >= 0.0 && joint.stiffness.is_finite() && joint.q_start.is_finite())
-        {
-            return Err("the external joint's stiffness or start angle is not valid".to_string());
+        if let Some(joint) = &self.external {
+            joint.check_restored()?;
         }
         self.sensors.check_restored(self.time)
     }

@@ -39,6 +39,12 @@ fn slots(b: &[f64; 6]) -> [f64; 10] {
 }
 
 impl Sensors3 {
+    /// For a state restored from bytes at `time`: both instances' own check.
+    pub fn check_restored(&self, time: f64) -> Result<(), String> {
+        self.plane_a.check_restored(time)?;
+        self.plane_b.check_restored(time)
+    }
+
     pub fn new(
         config: SensorConfig,
         elastic_joint: bool,

@@ -40,6 +40,23 @@ pub struct Plant3 {
 }
 
 impl Plant3 {
+    /// For a plant restored from bytes: what [`Plant3::new`] and the steps could have
+    /// produced, as the planar plant's `check_restored` asks of it.
+    pub fn check_restored(&self) -> Result<(), String> {
+        self.config.validate()?;
+        self.params.validate()?;
+        if !(self.time.is_finite()
+            && self.state.is_finite()
+            && self.applied.iter().all(|x| x.is_finite()))
+        {
+            return Err("the plant's time, state or applied inputs are not finite".to_string());
+        }
+        if let Some(joint) = &self.external {
+            joint.check_restored()?;
+        }
+        self.sensors.check_restored(self.time)
+    }
+
     /// A plant at `start_time` in the configured initial state, with the planar plant's
     /// conventions for a grasp instant at or before the start.
     pub fn new(config: Plant3Config, start_time: f64) -> Result<Plant3, String> {
@@ -285,5 +302,30 @@ impl Plant3 {
         if matches!(self.grasp, GraspPhase::Impact { .. }) && g.t_g + g.t_i <= t + SNAP {
             self.grasp = GraspPhase::Done;
         }
+    }
+}
+
+#[cfg(test)]
+mod restored_tests {
+    use super::*;
+
+    #[test]
+    fn a_real_plant_passes_and_a_doctored_one_is_refused() {
+        let plant = Plant3::new(Plant3Config::nominal(true), 0.0).unwrap();
+        assert_eq!(plant.check_restored(), Ok(()));
+        let mut time = plant.clone();
+        time.time = f64::NAN;
+        assert!(time.check_restored().is_err());
+        let mut state = plant.clone();
+        state.applied[4] = f64::INFINITY;
+        assert!(state.check_restored().is_err());
+        // The sensors belong to t = 0: the same plant claiming t = 100 s is refused once
+        // its clocks run (noise on redraws on the 1 kHz grid).
+        let mut config = Plant3Config::nominal(true);
+        config.planar.sensors.noise_enabled = true;
+        let mut late = Plant3::new(config, 0.0).unwrap();
+        assert_eq!(late.check_restored(), Ok(()));
+        late.time = 100.0;
+        assert!(late.check_restored().unwrap_err().contains("clock"));
     }
 }
