@@ -33,7 +33,7 @@ def build(out_dir: Path, name: str = "PDController", crash_after: int | None = N
     NULL in its (crash_after + 1)-th fmi2DoStep."""
     gcc = shutil.which("gcc")
     if gcc is None:
-        pytest.skip("gcc is not installed")
+        pytest.fail("gcc is not installed: the contract-only controller cannot be built")
     work = Path(out_dir) / f"{name}-build"
     binary = work / "binaries" / "linux64" / f"{MODEL_IDENTIFIER}.so"
     binary.parent.mkdir(parents=True, exist_ok=True)
