@@ -50,11 +50,10 @@ pub const MODEL_PARAMETER_NAMES: [&str; 14] = [
 ];
 
 impl Params {
-    /// The parameters whose FMI names (`MODEL_PARAMETER_NAMES`) `value` resolves, so that each
-    /// FMU reads them from its own variable table without repeating the mapping.
-    pub fn from_named(elastic_joint: bool, mut value: impl FnMut(&str) -> f64) -> Self {
-        let [g, m1, mm, m2, j1, j2, jm, d2x, d2z, dex, dez, dgx, dgz, ke] =
-            MODEL_PARAMETER_NAMES.map(&mut value);
+    /// The parameters from their values in `MODEL_PARAMETER_NAMES` order: the order in which
+    /// every FMU declares them as one block of its variable table.
+    pub const fn from_array(elastic_joint: bool, values: [f64; 14]) -> Self {
+        let [g, m1, mm, m2, j1, j2, jm, d2x, d2z, dex, dez, dgx, dgz, ke] = values;
         Params {
             elastic_joint,
             g,
@@ -72,6 +71,11 @@ impl Params {
             dgz,
             ke,
         }
+    }
+
+    /// The parameters whose FMI names (`MODEL_PARAMETER_NAMES`) `value` resolves.
+    pub fn from_named(elastic_joint: bool, value: impl FnMut(&str) -> f64) -> Self {
+        Self::from_array(elastic_joint, MODEL_PARAMETER_NAMES.map(value))
     }
 
     /// Table I's nominal values for the given case (`const`, so FMU variable tables can take

@@ -339,10 +339,10 @@ mod tests {
         default_step_size: 1e-3,
         log_categories: crate::LOG_CATEGORIES,
     };
-    static VARS: [Variable; 2] = [
-        Variable::real_input("u", 0, 0.0),
-        Variable::boolean_output("b", 0),
-    ];
+    static VARS: [Variable; 2] = model_description::numbered([
+        Variable::real_input("u", 0.0),
+        Variable::boolean_output("b"),
+    ]);
     static DESC: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &VARS,

@@ -5,8 +5,9 @@
 //! types against the model's declaration, rejects non-finite or out-of-range values naming
 //! the variable, and calls the model only with validated data.
 
-use model_description::ModelDescription;
+use model_description::{Boolean, Integer, ModelDescription, Real, Reals};
 use serde::{Serialize, de::DeserializeOwned};
+use std::ops::{Index, IndexMut};
 
 /// The current value of every declared variable, indexed by value reference within each type
 /// (the declaration keeps each type's value references dense, 0..n).
@@ -55,6 +56,75 @@ impl Values {
                 )
             });
         self.reals[variable.vr as usize]
+    }
+}
+
+/// Typed access by the handles of [`model_description::variables!`]: `values[U_T]` is an
+/// `f64`, `values[ELASTIC_JOINT]` a `bool`, `values[STATE]` a `[f64; 10]`, so an adaptor
+/// can neither read a variable as the wrong type nor mistype a reference.
+impl Index<Real> for Values {
+    type Output = f64;
+    #[inline]
+    fn index(&self, r: Real) -> &f64 {
+        &self.reals[r.0 as usize]
+    }
+}
+
+impl IndexMut<Real> for Values {
+    #[inline]
+    fn index_mut(&mut self, r: Real) -> &mut f64 {
+        &mut self.reals[r.0 as usize]
+    }
+}
+
+impl Index<Integer> for Values {
+    type Output = i32;
+    #[inline]
+    fn index(&self, r: Integer) -> &i32 {
+        &self.integers[r.0 as usize]
+    }
+}
+
+impl IndexMut<Integer> for Values {
+    #[inline]
+    fn index_mut(&mut self, r: Integer) -> &mut i32 {
+        &mut self.integers[r.0 as usize]
+    }
+}
+
+impl Index<Boolean> for Values {
+    type Output = bool;
+    #[inline]
+    fn index(&self, r: Boolean) -> &bool {
+        &self.booleans[r.0 as usize]
+    }
+}
+
+impl IndexMut<Boolean> for Values {
+    #[inline]
+    fn index_mut(&mut self, r: Boolean) -> &mut bool {
+        &mut self.booleans[r.0 as usize]
+    }
+}
+
+impl<const N: usize> Index<Reals<N>> for Values {
+    type Output = [f64; N];
+    #[inline]
+    fn index(&self, block: Reals<N>) -> &[f64; N] {
+        let first = block.0 as usize;
+        self.reals[first..first + N]
+            .try_into()
+            .expect("a block spans N values")
+    }
+}
+
+impl<const N: usize> IndexMut<Reals<N>> for Values {
+    #[inline]
+    fn index_mut(&mut self, block: Reals<N>) -> &mut [f64; N] {
+        let first = block.0 as usize;
+        (&mut self.reals[first..first + N])
+            .try_into()
+            .expect("a block spans N values")
     }
 }
 

@@ -202,30 +202,31 @@ mod tests {
         log_categories: crate::LOG_CATEGORIES,
     };
 
-    static GOOD_VARS: [Variable; 4] = [
-        Variable::real_output("y", 1),
-        Variable::real_input("u", 0, 0.0).min(-1.0).max(1.0),
-        Variable::real_parameter("k", 2, 1.0).tunable(),
-        Variable::integer_parameter("n", 0, 3).min(0.0),
-    ];
+    static GOOD_VARS: [Variable; 4] = model_description::numbered([
+        Variable::real_input("u", 0.0).min(-1.0).max(1.0),
+        Variable::real_output("y"),
+        Variable::real_parameter("k", 1.0).tunable(),
+        Variable::integer_parameter("n", 3).min(0.0),
+    ]);
     static GOOD: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &GOOD_VARS,
     };
 
+    // Tables built without `numbered`, as a hand-written one could be.
     static GAP_VARS: [Variable; 2] = [
-        Variable::real_output("y", 0),
-        Variable::real_input("u", 2, 0.0),
+        Variable::real_output("y"),
+        Variable {
+            vr: 2,
+            ..Variable::real_input("u", 0.0)
+        },
     ];
     static GAP: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &GAP_VARS,
     };
 
-    static DUP_VARS: [Variable; 2] = [
-        Variable::real_output("y", 0),
-        Variable::real_input("u", 0, 0.0),
-    ];
+    static DUP_VARS: [Variable; 2] = [Variable::real_output("y"), Variable::real_input("u", 0.0)];
     static DUP: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &DUP_VARS,

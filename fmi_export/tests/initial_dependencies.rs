@@ -24,19 +24,20 @@ static INFO: ModelInfo = ModelInfo {
 
 /// y = a u (+ b when `shifted`), z = b, w undeclared.
 fn variables(y: Knowns, z: Knowns, w: Option<Knowns>) -> Vec<Variable> {
-    let mut w_var = Variable::real_output("w", 3);
+    let mut w_var = Variable::real_output("w");
     w_var.initial_depends_on = w;
-    vec![
-        Variable::real_input("u", 0, 2.0),
-        Variable::real_output("y", 1)
+    model_description::numbered([
+        Variable::real_input("u", 2.0),
+        Variable::real_output("y")
             .depends_on(&["u"])
             .initial_depends_on(y),
-        Variable::real_output("z", 2).initial_depends_on(z),
+        Variable::real_output("z").initial_depends_on(z),
         w_var,
-        Variable::real_parameter("a", 4, 3.0),
-        Variable::real_parameter("b", 5, 5.0),
-        Variable::boolean_parameter("shifted", 0, false),
-    ]
+        Variable::real_parameter("a", 3.0),
+        Variable::real_parameter("b", 5.0),
+        Variable::boolean_parameter("shifted", false),
+    ])
+    .to_vec()
 }
 
 fn initialize(v: &mut Values) {

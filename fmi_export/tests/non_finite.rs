@@ -21,11 +21,11 @@ static INFO: ModelInfo = ModelInfo {
     default_step_size: 1e-2,
     log_categories: LOG_CATEGORIES,
 };
-static VARIABLES: [Variable; 3] = [
-    Variable::real_input("u", 0, 1.0),
-    Variable::real_output("y", 1).depends_on(&["u"]),
-    Variable::real_output("z", 2),
-];
+static VARIABLES: [Variable; 3] = model_description::numbered([
+    Variable::real_input("u", 1.0),
+    Variable::real_output("y").depends_on(&["u"]),
+    Variable::real_output("z"),
+]);
 static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
     variables: &VARIABLES,

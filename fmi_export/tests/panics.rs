@@ -24,7 +24,7 @@ static INFO: ModelInfo = ModelInfo {
     default_step_size: 1e-2,
     log_categories: LOG_CATEGORIES,
 };
-static VARIABLES: [Variable; 1] = [Variable::real_output("y", 0)];
+static VARIABLES: [Variable; 1] = model_description::numbered([Variable::real_output("y")]);
 static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
     variables: &VARIABLES,

@@ -6,7 +6,7 @@ use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{DESCRIPTION, vr};
+use crate::variables::*;
 use aerial_arm::hover::controller::{HoverConfig, HoverController};
 use aerial_arm::hover::lqr::{Weights, design};
 
@@ -17,55 +17,37 @@ pub struct HoverFmu {
     time: f64,
 }
 
-fn real(values: &Values, vr: u32) -> f64 {
-    values.reals[vr as usize]
-}
-
-fn block<const N: usize>(values: &Values, first: u32) -> [f64; N] {
-    std::array::from_fn(|i| values.reals[first as usize + i])
-}
-
 /// The run the parameters in `values` describe.
 pub fn config_from(values: &Values) -> Result<HoverConfig, String> {
     let mut base = ControllerConfig::nominal(false);
-    base.model = Params::from_named(values.booleans[vr::ELASTIC_JOINT as usize], |name| {
-        values.real_named(&DESCRIPTION, name)
-    });
-    base.trajectory = Trajectory::from_code(values.integers[vr::TRAJECTORY as usize])?;
-    base.desired_start = block(values, vr::X1_D0);
-    base.t_g = real(values, vr::T_G);
-    base.m_o = real(values, vr::M_O);
-    base.known_object_mass = values.booleans[vr::KNOWN_OBJECT_MASS as usize];
-    base.grasp_shape.x_travel = real(values, vr::GRASP_X_TRAVEL);
-    base.grasp_shape.z_amplitude = real(values, vr::GRASP_Z_AMPLITUDE);
-    base.grasp_shape.z_after = real(values, vr::GRASP_Z_AFTER);
-    base.grasp_shape.theta12_amplitude = real(values, vr::GRASP_THETA12_AMPLITUDE);
-    base.oscillation.period = real(values, vr::OSC_PERIOD);
-    base.oscillation.amplitude = real(values, vr::OSC_AMPLITUDE);
-    base.oscillation.ramp = real(values, vr::OSC_RAMP);
-    base.oscillation.peak_time = real(values, vr::OSC_PEAK_TIME);
-    base.tg_poles = block(values, vr::TG_POLE_X1);
+    base.model = Params::from_array(values[ELASTIC_JOINT], values[MODEL]);
+    base.trajectory = Trajectory::from_code(values[TRAJECTORY])?;
+    base.desired_start = values[DESIRED_START];
+    base.t_g = values[T_G];
+    base.m_o = values[M_O];
+    base.known_object_mass = values[KNOWN_OBJECT_MASS];
+    base.grasp_shape.x_travel = values[GRASP_X_TRAVEL];
+    base.grasp_shape.z_amplitude = values[GRASP_Z_AMPLITUDE];
+    base.grasp_shape.z_after = values[GRASP_Z_AFTER];
+    base.grasp_shape.theta12_amplitude = values[GRASP_THETA12_AMPLITUDE];
+    base.oscillation.period = values[OSC_PERIOD];
+    base.oscillation.amplitude = values[OSC_AMPLITUDE];
+    base.oscillation.ramp = values[OSC_RAMP];
+    base.oscillation.peak_time = values[OSC_PEAK_TIME];
+    base.tg_poles = values[TG_POLES];
     Ok(HoverConfig {
         base,
         weights: Weights {
-            state: block(values, vr::LQR_MAX_STATE),
-            input: block(values, vr::LQR_MAX_INPUT),
+            state: values[LQR_STATE],
+            input: values[LQR_INPUT],
         },
     })
 }
 
-fn refs(values: &Values) -> [f64; 3] {
-    block(values, vr::X1_REF)
-}
-
 fn write_outputs(c: &HoverController, t: f64, values: &mut Values) -> Result<(), ModelError> {
-    let meas: [f64; 10] = block(values, vr::X1);
-    let out = c.outputs(t, &meas).map_err(ModelError)?;
-    let at = |values: &mut Values, first: u32, data: [f64; 3]| {
-        values.reals[first as usize..first as usize + 3].copy_from_slice(&data);
-    };
-    at(values, vr::U_T, out.u);
-    at(values, vr::X1_D, out.y_d);
+    let out = c.outputs(t, &values[MEASURED]).map_err(ModelError)?;
+    values[COMMANDS] = out.u;
+    values[DESIRED] = out.y_d;
     Ok(())
 }
 
@@ -89,7 +71,7 @@ impl FmuModel for HoverFmu {
     ) -> Result<(), ModelError> {
         let config = config_from(values).map_err(ModelError)?;
         let controller =
-            HoverController::new(config, start_time, &refs(values)).map_err(ModelError)?;
+            HoverController::new(config, start_time, &values[REFERENCES]).map_err(ModelError)?;
         let base = &config.base;
         if let Ok((_, eigen)) = design(&base.model, base.desired_start[2], &config.weights) {
             let slowest = eigen.iter().map(|e| e.0).fold(f64::NEG_INFINITY, f64::max);
@@ -127,7 +109,7 @@ impl FmuModel for HoverFmu {
         h: f64,
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
-        let refs = refs(values);
+        let refs = values[REFERENCES];
         let c = self
             .controller
             .as_mut()

@@ -4,7 +4,7 @@ use aerial_arm::dynamics::hover_inputs;
 use aerial_arm::params::Params;
 use fmi_export::{FmuModel, Log, Severity, Values};
 use fmu_hover_controller::HoverFmu;
-use fmu_hover_controller::variables::vr;
+use fmu_hover_controller::variables::*;
 
 #[derive(Default)]
 struct Collect(Vec<String>);
@@ -20,21 +20,17 @@ fn values() -> Values {
 }
 
 fn outputs(v: &Values) -> [f64; 3] {
-    [
-        v.reals[vr::U_T as usize],
-        v.reals[vr::U_R as usize],
-        v.reals[vr::TAU as usize],
-    ]
+    [v[U_T], v[U_R], v[TAU]]
 }
 
 #[test]
 fn at_rest_on_the_desired_pose_it_commands_the_hover_inputs() {
     for elastic in [false, true] {
         let mut v = values();
-        v.booleans[vr::ELASTIC_JOINT as usize] = elastic;
+        v[ELASTIC_JOINT] = elastic;
         let p = Params::nominal(elastic);
         let (u, theta1m) = hover_inputs(&p, 0.0);
-        v.reals[vr::X1 as usize + 4] = theta1m;
+        v[MEASURED.at(4)] = theta1m;
         let mut fmu = HoverFmu::new();
         let mut log = Collect::default();
         fmu.initialize(&mut v, 0.0, &mut log).unwrap();
@@ -60,7 +56,7 @@ fn a_measured_offset_is_answered_through_update_outputs() {
     fmu.initialize(&mut v, 0.0, &mut Collect::default())
         .unwrap();
     let hover = outputs(&v);
-    v.reals[vr::X1 as usize + 1] = 0.1; // 10 cm below the desired pose (z down)
+    v[MEASURED.at(1)] = 0.1; // 10 cm below the desired pose (z down)
     fmu.update_outputs(&mut v).unwrap();
     assert!(outputs(&v)[0] > hover[0] + 1.0, "more thrust to climb back");
 }
@@ -68,13 +64,13 @@ fn a_measured_offset_is_answered_through_update_outputs() {
 #[test]
 fn bad_parameters_are_refused_with_their_name() {
     let mut v = values();
-    v.integers[vr::TRAJECTORY as usize] = 7;
+    v[TRAJECTORY] = 7;
     let err = HoverFmu::new()
         .initialize(&mut v, 0.0, &mut Collect::default())
         .unwrap_err();
     assert!(err.0.contains("trajectory = 7"), "{err}");
     let mut v = values();
-    v.reals[vr::LQR_MAX_INPUT as usize + 1] = -1.0;
+    v[LQR_INPUT.at(1)] = -1.0;
     let err = HoverFmu::new()
         .initialize(&mut v, 0.0, &mut Collect::default())
         .unwrap_err();
@@ -84,8 +80,8 @@ fn bad_parameters_are_refused_with_their_name() {
 #[test]
 fn the_model_switch_at_t_g_is_logged() {
     let mut v = values();
-    v.booleans[vr::KNOWN_OBJECT_MASS as usize] = true;
-    v.reals[vr::T_G as usize] = 0.0105;
+    v[KNOWN_OBJECT_MASS] = true;
+    v[T_G] = 0.0105;
     let mut fmu = HoverFmu::new();
     let mut log = Collect::default();
     fmu.initialize(&mut v, 0.0, &mut log).unwrap();

@@ -5,7 +5,7 @@ use aerial_arm::hover::lqr::{DEFAULT_WEIGHTS, INPUT_WEIGHT_NAMES, STATE_WEIGHT_N
 use aerial_arm::params::Params;
 use fmi_export::FmuModel;
 use fmu_hover_controller::HoverFmu;
-use fmu_hover_controller::variables::{STATE, vr};
+use fmu_hover_controller::variables::STATE;
 use model_description::{Causality, Start, VarType, Variable};
 
 fn var(name: &str) -> &'static Variable {
@@ -29,13 +29,12 @@ fn the_controller_contract_is_declared() {
     let units = [
         "m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
     ];
-    for (i, (name, unit)) in STATE.iter().zip(units).enumerate() {
+    for (name, unit) in STATE.iter().zip(units) {
         let v = var(name);
         assert_eq!(
             (v.ty, v.causality, v.unit),
             (VarType::Real, Causality::Input, Some(unit))
         );
-        assert_eq!(v.vr, vr::X1 + i as u32, "{name}: the adaptor reads a block");
     }
     for (name, unit) in [("u_t", "N"), ("u_r", "N.m"), ("tau", "N.m")] {
         let v = var(name);
@@ -72,13 +71,12 @@ fn the_controller_contract_is_declared() {
         ("dGz", "m"),
         ("ke", "N.m/rad"),
     ];
-    for (i, (name, unit)) in model.iter().enumerate() {
+    for (name, unit) in model {
         let v = var(name);
         assert_eq!(
             (v.ty, v.causality, v.unit),
-            (VarType::Real, Causality::Parameter, Some(*unit))
+            (VarType::Real, Causality::Parameter, Some(unit))
         );
-        assert_eq!(v.vr, vr::G + i as u32, "{name}");
     }
     for (name, ty) in [
         ("elastic_joint", VarType::Boolean),
@@ -95,23 +93,12 @@ fn the_controller_contract_is_declared() {
             "{name}"
         );
     }
-    for (i, name) in ["x1_d0", "z1_d0", "theta12_d0"].iter().enumerate() {
-        assert_eq!(var(name).vr, vr::X1_D0 + i as u32);
-    }
-    for (i, name) in ["tg_pole_x1", "tg_pole_z1", "tg_pole_theta12"]
-        .iter()
-        .enumerate()
-    {
-        assert_eq!(var(name).vr, vr::TG_POLE_X1 + i as u32);
-    }
     for (i, name) in STATE_WEIGHT_NAMES.iter().enumerate() {
-        assert_eq!(var(name).vr, vr::LQR_MAX_STATE + i as u32);
         assert_eq!(var(name).start, Start::Real(DEFAULT_WEIGHTS.state[i]));
     }
     for (i, name) in INPUT_WEIGHT_NAMES.iter().enumerate() {
-        assert_eq!(var(name).vr, vr::LQR_MAX_INPUT + i as u32);
+        assert_eq!(var(name).start, Start::Real(DEFAULT_WEIGHTS.input[i]));
     }
-    assert_eq!(HoverFmu::description().count(VarType::Real), vr::REALS);
 }
 
 #[test]

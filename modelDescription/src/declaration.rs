@@ -51,7 +51,7 @@ pub enum Start {
 ///
 /// `vr` is the value reference within the variable's type: FMI 2.0 gives each base type its
 /// own value-reference space, and this project keeps each space dense (0..n) so that the FMI
-/// layer can index its value arrays directly.
+/// layer can index its value arrays directly. Tables number it with [`crate::variables!`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Variable {
     pub name: &'static str,
@@ -81,7 +81,7 @@ pub struct Variable {
 pub type Knowns = &'static [&'static [&'static str]];
 
 impl Variable {
-    const fn base(name: &'static str, vr: u32, ty: VarType, causality: Causality) -> Self {
+    const fn base(name: &'static str, ty: VarType, causality: Causality) -> Self {
         let (variability, initial) = match causality {
             Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
             Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
@@ -97,7 +97,8 @@ impl Variable {
         };
         Variable {
             name,
-            vr,
+            // Given by the table's position ([`crate::numbered`]), not by hand.
+            vr: 0,
             ty,
             causality,
             variability,
@@ -113,41 +114,41 @@ impl Variable {
     }
 
     /// A Real parameter (fixed, exact) with a start value.
-    pub const fn real_parameter(name: &'static str, vr: u32, start: f64) -> Self {
-        let mut v = Self::base(name, vr, VarType::Real, Causality::Parameter);
+    pub const fn real_parameter(name: &'static str, start: f64) -> Self {
+        let mut v = Self::base(name, VarType::Real, Causality::Parameter);
         v.start = Start::Real(start);
         v
     }
 
     /// An Integer parameter (fixed, exact) with a start value.
-    pub const fn integer_parameter(name: &'static str, vr: u32, start: i32) -> Self {
-        let mut v = Self::base(name, vr, VarType::Integer, Causality::Parameter);
+    pub const fn integer_parameter(name: &'static str, start: i32) -> Self {
+        let mut v = Self::base(name, VarType::Integer, Causality::Parameter);
         v.start = Start::Integer(start);
         v
     }
 
     /// A Boolean parameter (fixed, exact) with a start value.
-    pub const fn boolean_parameter(name: &'static str, vr: u32, start: bool) -> Self {
-        let mut v = Self::base(name, vr, VarType::Boolean, Causality::Parameter);
+    pub const fn boolean_parameter(name: &'static str, start: bool) -> Self {
+        let mut v = Self::base(name, VarType::Boolean, Causality::Parameter);
         v.start = Start::Boolean(start);
         v
     }
 
     /// A continuous Real input; FMI 2.0 requires a start value for inputs.
-    pub const fn real_input(name: &'static str, vr: u32, start: f64) -> Self {
-        let mut v = Self::base(name, vr, VarType::Real, Causality::Input);
+    pub const fn real_input(name: &'static str, start: f64) -> Self {
+        let mut v = Self::base(name, VarType::Real, Causality::Input);
         v.start = Start::Real(start);
         v
     }
 
     /// A continuous Real output, computed by the model (initial = calculated).
-    pub const fn real_output(name: &'static str, vr: u32) -> Self {
-        Self::base(name, vr, VarType::Real, Causality::Output)
+    pub const fn real_output(name: &'static str) -> Self {
+        Self::base(name, VarType::Real, Causality::Output)
     }
 
     /// A discrete Boolean output, computed by the model (initial = calculated).
-    pub const fn boolean_output(name: &'static str, vr: u32) -> Self {
-        Self::base(name, vr, VarType::Boolean, Causality::Output)
+    pub const fn boolean_output(name: &'static str) -> Self {
+        Self::base(name, VarType::Boolean, Causality::Output)
     }
 
     pub const fn unit(mut self, unit: &'static str) -> Self {

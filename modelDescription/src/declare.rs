@@ -5,36 +5,23 @@
 use crate::Variable;
 
 /// A Real input starting at 0.
-pub const fn input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    what: &'static str,
-) -> Variable {
-    Variable::real_input(name, vr, 0.0)
-        .unit(unit)
-        .describe(what)
+pub const fn input(name: &'static str, unit: &'static str, what: &'static str) -> Variable {
+    Variable::real_input(name, 0.0).unit(unit).describe(what)
 }
 
 /// A Real output with no direct dependency on any input.
-pub const fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    what: &'static str,
-) -> Variable {
-    Variable::real_output(name, vr).unit(unit).describe(what)
+pub const fn output(name: &'static str, unit: &'static str, what: &'static str) -> Variable {
+    Variable::real_output(name).unit(unit).describe(what)
 }
 
 /// A fixed Real parameter.
 pub const fn param(
     name: &'static str,
-    vr: u32,
     start: f64,
     unit: &'static str,
     what: &'static str,
 ) -> Variable {
-    Variable::real_parameter(name, vr, start)
+    Variable::real_parameter(name, start)
         .unit(unit)
         .describe(what)
 }
@@ -42,10 +29,9 @@ pub const fn param(
 /// A parameter that cannot be negative (zero may still be rejected by the model).
 pub const fn non_negative(
     name: &'static str,
-    vr: u32,
     start: f64,
     unit: &'static str,
     what: &'static str,
 ) -> Variable {
-    param(name, vr, start, unit, what).min(0.0)
+    param(name, start, unit, what).min(0.0)
 }

@@ -12,6 +12,7 @@ pub mod declare;
 mod guid;
 mod html;
 mod rules;
+mod table;
 mod units;
 mod validate;
 mod xml;
@@ -27,4 +28,5 @@ pub use declaration::{
 };
 pub use declaration_error::DeclarationError;
 pub use html::escape_html;
+pub use table::{Boolean, Integer, Real, Reals, numbered};
 pub use units::{UNITS, UnitDefinition, unit_definition};

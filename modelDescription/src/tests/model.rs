@@ -30,40 +30,38 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
 };
 
-pub static VARIABLES: [Variable; 16] = [
-    Variable::real_parameter("mass", 0, 1.5)
+pub static VARIABLES: [Variable; 16] = crate::numbered([
+    Variable::real_parameter("mass", 1.5)
         .unit("kg")
         .min(0.0)
         .max(100.0)
         .describe("mass <m> & \"quoted\" 'single'"),
-    Variable::real_parameter("tiny", 1, 1e-6).unit("s"),
-    Variable::real_parameter("huge", 2, 1.5e300),
-    Variable::integer_parameter("seed", 0, 42)
-        .min(0.0)
-        .max(1000.0),
-    Variable::boolean_parameter("enabled", 0, true),
-    Variable::real_input("force", 3, 0.0).unit("N"),
-    Variable::real_input("torque", 4, 0.25)
+    Variable::real_parameter("tiny", 1e-6).unit("s"),
+    Variable::real_parameter("huge", 1.5e300),
+    Variable::integer_parameter("seed", 42).min(0.0).max(1000.0),
+    Variable::boolean_parameter("enabled", true),
+    Variable::real_input("force", 0.0).unit("N"),
+    Variable::real_input("torque", 0.25)
         .unit("N.m")
         .min(-5.0)
         .max(5.0),
-    Variable::real_output("position", 5)
+    Variable::real_output("position")
         .unit("m")
         .describe("depends on no input")
         .initial_depends_on(&[&["mass", "enabled"]]),
     // Groups are joined and listed by ascending index.
-    Variable::real_output("accel", 6)
+    Variable::real_output("accel")
         .unit("m/s2")
         .depends_on(&["torque", "force"])
         .initial_depends_on(&[&["torque", "force"], &["mass"]]),
-    Variable::boolean_output("flag", 1),
+    Variable::boolean_output("flag"),
     // A calculated parameter: an initial unknown although it is no output; computed from no
     // known at all.
     Variable {
         causality: Causality::CalculatedParameter,
         initial: Some(Initial::Calculated),
         start: Start::None,
-        ..Variable::real_parameter("inertia", 7, 0.0)
+        ..Variable::real_parameter("inertia", 0.0)
             .unit("kg.m2")
             .initial_depends_on(&[])
     },
@@ -71,31 +69,29 @@ pub static VARIABLES: [Variable; 16] = [
     Variable {
         initial: Some(Initial::Exact),
         start: Start::Real(2.0),
-        ..Variable::real_output("offset", 8).unit("m")
+        ..Variable::real_output("offset").unit("m")
     },
     // An output whose start is a guess the FMU refines: an initial unknown.
     Variable {
         initial: Some(Initial::Approx),
         start: Start::Real(0.5),
-        ..Variable::real_output("estimate", 9).unit("rad")
+        ..Variable::real_output("estimate").unit("rad")
     },
     // A local: in ModelVariables only.
     Variable {
         causality: Causality::Local,
-        ..Variable::real_output("internal", 10)
+        ..Variable::real_output("internal")
     },
-    Variable::real_parameter("gain", 11, 2.0)
-        .unit("1/s")
-        .tunable(),
+    Variable::real_parameter("gain", 2.0).unit("1/s").tunable(),
     // A discrete Integer output with the standard's default initial (calculated).
     Variable {
         causality: Causality::Output,
         variability: Variability::Discrete,
         initial: None,
         start: Start::None,
-        ..Variable::integer_parameter("count", 1, 0)
+        ..Variable::integer_parameter("count", 0)
     },
-];
+]);
 
 pub static TEST: ModelDescription = ModelDescription {
     info: &INFO,
@@ -118,7 +114,7 @@ pub static MINIMAL_INFO: ModelInfo = ModelInfo {
     log_categories: &[],
 };
 
-pub static MINIMAL_VARIABLES: [Variable; 1] = [Variable::real_parameter("k", 0, 1.0)];
+pub static MINIMAL_VARIABLES: [Variable; 1] = crate::numbered([Variable::real_parameter("k", 1.0)]);
 
 pub static MINIMAL: ModelDescription = ModelDescription {
     info: &MINIMAL_INFO,

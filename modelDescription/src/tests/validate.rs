@@ -364,7 +364,7 @@ fn independent_variable_rules() {
     let time = Variable {
         causality: Causality::Independent,
         initial: None,
-        ..Variable::real_output("time", 0)
+        ..Variable::real_output("time")
     };
     assert_eq!(of_variables(vec![time]).validate(), Ok(()));
     let with_start = Variable {
