@@ -24,6 +24,7 @@
 
 pub mod ffi;
 pub mod fmu_state;
+mod info;
 pub mod initial_dependencies;
 mod instance;
 pub mod logging;
@@ -36,6 +37,7 @@ mod variables;
 mod export;
 
 pub use fmu_state::{Snapshot, StateError, decode_state};
+pub use info::project_info;
 pub use instance::{TIME_REL_EPS, times_agree};
 pub use logging::LOG_CATEGORIES;
 pub use model::{FmuModel, Log, ModelError, Severity, Values};

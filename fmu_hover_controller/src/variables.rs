@@ -152,23 +152,13 @@ pub const LQR_STATE: Reals<10> =
 pub const LQR_INPUT: Reals<3> =
     Reals::span(LQR_MAX_U_T, LQR_MAX_TAU).named(&VARIABLES, INPUT_WEIGHT_NAMES);
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_name: "AerialArmHoverController",
-    model_identifier: "AerialArmHoverController",
-    description: "Near-hover LQR for the planar VTOL with a rigid- or elastic-joint arm, with \
-                  the controller interface of AerialArmController: a drop-in replacement and \
-                  a baseline for exact linearization",
-    author: "AerialArm developers",
-    version: env!("CARGO_PKG_VERSION"),
-    copyright: "",
-    license: "MIT OR Apache-2.0",
-    generation_tool: "aerial_arm fmi_export",
-    default_start_time: 0.0,
-    default_stop_time: 10.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-3,
-    log_categories: fmi_export::LOG_CATEGORIES,
-};
+pub static INFO: ModelInfo = fmi_export::project_info(
+    "AerialArmHoverController",
+    "Near-hover LQR for the planar VTOL with a rigid- or elastic-joint arm, with the \
+     controller interface of AerialArmController: a drop-in replacement and a baseline for \
+     exact linearization",
+    env!("CARGO_PKG_VERSION"),
+);
 
 pub static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
