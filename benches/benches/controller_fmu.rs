@@ -20,18 +20,7 @@ use perf::study::{DURATION, STEP, STEPS, Start, Study};
 use perf::timing::{conclude, measure, report};
 
 const TARGET: f64 = 5e-6;
-const MEASURED: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+use aerial_arm::control::MEASUREMENT_NAMES as MEASURED;
 const COMMANDS: [&str; 3] = ["u_t", "u_r", "tau"];
 
 /// The study's start values, with the first measurement as the inputs' initial values (the

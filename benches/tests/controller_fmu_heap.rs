@@ -20,18 +20,7 @@ use perf::study::{DURATION, STEP, Start, Study};
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 const INSTANCE_LIMIT: isize = 64 * 1024;
-const MEASURED: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+use aerial_arm::control::MEASUREMENT_NAMES as MEASURED;
 
 type Cycle = fn(&mut fmi_host::Instance<'_>, &Exchange<'_>, &[f64], f64, f64, &mut [f64]);
 

@@ -18,31 +18,9 @@ use crate::instance::Instance;
 use crate::value::Start;
 
 /// The plant's state, in the runner's order: the controller's inputs carry these names.
-pub const STATE: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+pub const STATE: [&str; 10] = aerial_arm::control::MEASUREMENT_NAMES;
 /// The plant's measured outputs (`STATE` with `_meas`).
-pub const MEASURED: [&str; 10] = [
-    "x1_meas",
-    "z1_meas",
-    "theta1_meas",
-    "theta12_meas",
-    "theta1m_meas",
-    "x1_dot_meas",
-    "z1_dot_meas",
-    "theta1_dot_meas",
-    "theta12_dot_meas",
-    "theta1m_dot_meas",
-];
+pub const MEASURED: [&str; 10] = aerial_arm::control::MEASURED_OUTPUT_NAMES;
 pub const CONTROL: [&str; 3] = ["u_t", "u_r", "tau"];
 pub const APPLIED: [&str; 3] = ["u_t_applied", "u_r_applied", "tau_applied"];
 pub const DESIRED: [&str; 3] = ["x1_d", "z1_d", "theta12_d"];

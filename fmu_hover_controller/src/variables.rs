@@ -13,18 +13,7 @@ use model_description::{ModelDescription, ModelInfo, Reals, Variable, variables}
 use aerial_arm::hover::lqr::DEFAULT_WEIGHTS;
 
 /// The ten measured-state inputs, in the order of the plant's `*_meas` outputs.
-pub const STATE: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+pub use aerial_arm::control::MEASUREMENT_NAMES as STATE;
 
 const fn state_input(i: usize, unit: &'static str, what: &'static str) -> Variable {
     Variable::real_input(STATE[i], 0.0)

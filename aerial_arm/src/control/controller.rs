@@ -39,6 +39,21 @@ pub const MEASUREMENT_NAMES: [&str; 10] = [
     "theta1m_dot",
 ];
 
+/// The plant's measured outputs that carry [`MEASUREMENT_NAMES`] to a controller: each is
+/// the state's name with `_meas` (checked by a test), in the same order.
+pub const MEASURED_OUTPUT_NAMES: [&str; 10] = [
+    "x1_meas",
+    "z1_meas",
+    "theta1_meas",
+    "theta12_meas",
+    "theta1m_meas",
+    "x1_dot_meas",
+    "z1_dot_meas",
+    "theta1_dot_meas",
+    "theta12_dot_meas",
+    "theta1m_dot_meas",
+];
+
 /// The FMI names of the reference inputs, in the order of the `refs` arrays.
 pub const REFERENCE_NAMES: [&str; 3] = ["x1_ref", "z1_ref", "theta12_ref"];
 

@@ -50,7 +50,8 @@ pub mod zoh;
 
 pub use config::{ControllerConfig, GraspShape, Oscillation, Trajectory};
 pub use controller::{
-    ControlOutputs, Controller, ControllerStates, MEASUREMENT_NAMES, REFERENCE_NAMES,
+    ControlOutputs, Controller, ControllerStates, MEASURED_OUTPUT_NAMES, MEASUREMENT_NAMES,
+    REFERENCE_NAMES,
 };
 pub use hod::Extension;
 pub use jet::Jet;

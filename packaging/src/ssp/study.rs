@@ -12,18 +12,7 @@ use super::ssd::{Component, Connection, Connector, Kind, Parameter, System, Valu
 
 /// The state in the contract's order; the plant outputs it as `<name>` (truth) and
 /// `<name>_meas` (what a controller reads), the controller takes it as `<name>`.
-pub const STATE: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+pub const STATE: [&str; 10] = aerial_arm::control::MEASUREMENT_NAMES;
 pub const CONTROL: [&str; 3] = ["u_t", "u_r", "tau"];
 /// Outputs exposed (unconnected) so that hosts which record connectors only, like FMPy's
 /// SSP runner, record everything the runner's metrics need.

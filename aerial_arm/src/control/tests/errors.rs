@@ -115,3 +115,13 @@ fn regularized_input_is_continuous_at_the_floor() {
     let (pos, neg) = (at(&mut ctrl, 1e-6), at(&mut ctrl, -1e-6));
     assert!(pos.is_finite() && neg.is_finite());
 }
+
+#[test]
+fn each_measured_output_is_its_states_name_with_meas() {
+    for (state, output) in crate::control::MEASUREMENT_NAMES
+        .iter()
+        .zip(crate::control::MEASURED_OUTPUT_NAMES)
+    {
+        assert_eq!(format!("{state}_meas"), output);
+    }
+}

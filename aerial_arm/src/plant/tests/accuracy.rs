@@ -1,4 +1,5 @@
-//! The integration step: convergence figures behind `DEFAULT_MAX_STEP`, and its cost.
+//! The integration step: convergence figures behind `DEFAULT_MAX_STEP` (its cost is
+//! `benches/benches/plant_step.rs`).
 
 use super::{max_diff, plant, run};
 use crate::dynamics::hover_inputs;
@@ -34,27 +35,4 @@ fn default_step_is_converged() {
     // RK4's phase error per step on a mode ω is (ω h)⁵ / 120; over 10 s at ω = 62 rad/s and
     // h = 0.25 ms that is 3e-7 rad, times the 11 rad/s amplitude of θ̇12: 3e-6.
     assert!(e_default < 1e-5, "{e_default}");
-}
-
-/// Cost of one 1 ms communication step, with ideal sensors and with every sensor feature on.
-/// Run with `cargo test --release -p aerial_arm --lib -- --ignored --nocapture step_cost`.
-#[test]
-#[ignore]
-fn step_cost() {
-    for sensors in [false, true] {
-        // At hover with θ12 = 0.5: angles stay small, as in closed loop (the trig functions
-        // are slower on large arguments, which open-loop tumbling would produce).
-        let mut config = PlantConfig::nominal(true);
-        let (u, theta1m) = hover_inputs(&config.params, 0.5);
-        config.initial = ([0.0, 0.0, 0.0, 0.5, theta1m], [0.0; 5]);
-        config.sensors.noise_enabled = sensors;
-        config.sensors.sampling_enabled = sensors;
-        let mut p = plant(config);
-        let n = 1_000_000;
-        let start = std::time::Instant::now();
-        run(&mut p, 1e-3, n, std::hint::black_box(u));
-        let ns = start.elapsed().as_nanos() as f64 / n as f64;
-        std::hint::black_box(p.measured());
-        println!("Plant::step, 1 ms, sampling and noise {sensors}: {ns:.0} ns");
-    }
 }
