@@ -20,7 +20,7 @@ fn declaration_is_valid_and_the_library_exports_fmi_only() {
     if let Err(errors) = BridgeFmu::description().validate() {
         panic!("{errors:#?}");
     }
-    let path = cdylib_path("fmu_bridge").expect("cargo builds the cdylib before the tests");
+    let path = cdylib_path("fmu_bridge_cdylib").expect("cargo builds the cdylib before the tests");
     let expected: BTreeSet<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
     assert_eq!(exported_symbols(&path).unwrap(), expected);
     let fmu = Fmu::load(path).unwrap();

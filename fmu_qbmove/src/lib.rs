@@ -6,5 +6,3 @@ pub mod model;
 pub mod variables;
 
 pub use model::QbmoveFmu;
-
-fmi_export::export_fmu!(QbmoveFmu);

@@ -7,7 +7,7 @@ use std::collections::BTreeSet;
 
 #[test]
 fn the_library_exports_exactly_the_fmi_functions_and_steps() {
-    let path = cdylib_path("fmu_qbmove").expect("cargo builds the cdylib before the tests");
+    let path = cdylib_path("fmu_qbmove_cdylib").expect("cargo builds the cdylib before the tests");
     let exported = exported_symbols(&path).unwrap();
     let expected: BTreeSet<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
     assert_eq!(exported, expected, "{}", path.display());

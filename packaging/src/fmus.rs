@@ -41,12 +41,12 @@ pub const FMUS: &[Fmu] = &[
         model_identifier: "PlaneBHoverController",
     },
     Fmu {
-        package: "fmu_qbmove",
+        package: "fmu_qbmove_cdylib",
         describe_bin: "qbmove_vsa_describe",
         model_identifier: "QbmoveVSA",
     },
     Fmu {
-        package: "fmu_bridge",
+        package: "fmu_bridge_cdylib",
         describe_bin: "torque_bridge_describe",
         model_identifier: "TorqueToPositionBridge",
     },

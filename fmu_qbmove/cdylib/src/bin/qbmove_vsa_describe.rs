@@ -5,6 +5,6 @@ use fmi_export::FmuModel;
 fn main() {
     model_description::describe_main(
         <fmu_qbmove::QbmoveFmu as FmuModel>::description(),
-        include_str!("../../documentation/body.html"),
+        include_str!("../../../documentation/body.html"),
     );
 }
