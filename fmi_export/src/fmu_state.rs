@@ -324,25 +324,15 @@ mod tests {
     use super::*;
     use model_description::{ModelInfo, Variable};
 
-    static INFO: ModelInfo = ModelInfo {
-        model_name: "t",
-        model_identifier: "t",
-        description: "",
-        author: "",
-        version: "",
-        copyright: "",
-        license: "",
-        generation_tool: "",
-        default_start_time: 0.0,
-        default_stop_time: 1.0,
-        default_tolerance: 1e-6,
-        default_step_size: 1e-3,
-        log_categories: crate::LOG_CATEGORIES,
-    };
-    static VARS: [Variable; 2] = model_description::numbered([
-        Variable::real_input("u", 0.0),
-        Variable::boolean_output("b"),
-    ]);
+    static INFO: ModelInfo = crate::project_info("t", "", "");
+    // The sample's values are one of each: a Real and a Boolean.
+    model_description::variables! {
+        static VARS;
+        #[allow(dead_code)]
+        U: Real = Variable::real_input("u", 0.0),
+        #[allow(dead_code)]
+        B: Boolean = Variable::boolean_output("b"),
+    }
     static DESC: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &VARS,

@@ -186,28 +186,15 @@ mod tests {
     use super::*;
     use model_description::{ModelInfo, Variable};
 
-    static INFO: ModelInfo = ModelInfo {
-        model_name: "t",
-        model_identifier: "t",
-        description: "",
-        author: "",
-        version: "",
-        copyright: "",
-        license: "",
-        generation_tool: "",
-        default_start_time: 0.0,
-        default_stop_time: 1.0,
-        default_tolerance: 1e-6,
-        default_step_size: 1e-3,
-        log_categories: crate::LOG_CATEGORIES,
-    };
+    static INFO: ModelInfo = crate::project_info("t", "", "");
 
-    static GOOD_VARS: [Variable; 4] = model_description::numbered([
-        Variable::real_input("u", 0.0).min(-1.0).max(1.0),
-        Variable::real_output("y"),
-        Variable::real_parameter("k", 1.0).tunable(),
-        Variable::integer_parameter("n", 3).min(0.0),
-    ]);
+    model_description::variables! {
+        static GOOD_VARS;
+        U: Real = Variable::real_input("u", 0.0).min(-1.0).max(1.0),
+        Y: Real = Variable::real_output("y"),
+        K: Real = Variable::real_parameter("k", 1.0).tunable(),
+        N: Integer = Variable::integer_parameter("n", 3).min(0.0),
+    }
     static GOOD: ModelDescription = ModelDescription {
         info: &INFO,
         variables: &GOOD_VARS,
@@ -254,13 +241,13 @@ mod tests {
         use State::*;
         let t = VarTable::new(&GOOD).unwrap();
         let slot = |vr| t.get(VarType::Real, vr).unwrap().settable;
-        let (u, y, k) = (slot(0), slot(1), slot(2));
+        let (u, y, k) = (slot(U.0), slot(Y.0), slot(K.0));
         for s in [Instantiated, InitializationMode, StepComplete] {
             assert!(u.contains(s), "input in {s}");
             assert!(!y.contains(s), "output in {s}");
             assert!(k.contains(s), "tunable parameter in {s}");
         }
-        let n = t.get(VarType::Integer, 0).unwrap().settable;
+        let n = t.get(VarType::Integer, N.0).unwrap().settable;
         assert!(n.contains(Instantiated) && n.contains(InitializationMode));
         assert!(
             !n.contains(StepComplete),
@@ -274,7 +261,7 @@ mod tests {
     #[test]
     fn values_are_checked_against_the_declaration() {
         let t = VarTable::new(&GOOD).unwrap();
-        let u = t.get(VarType::Real, 0).unwrap();
+        let u = t.get(VarType::Real, U.0).unwrap();
         assert!(check_real(u, 0.5).is_ok());
         assert!(check_real(u, 1.0).is_ok(), "bounds are inclusive");
         assert!(
@@ -297,7 +284,7 @@ mod tests {
                 .unwrap_err()
                 .contains("above its maximum 1")
         );
-        let n = t.get(VarType::Integer, 0).unwrap();
+        let n = t.get(VarType::Integer, N.0).unwrap();
         assert!(check_integer(n, 0).is_ok());
         assert!(check_integer(n, -1).unwrap_err().contains("n (vr 0) = -1"));
         assert!(check_boolean(n, 1).unwrap());

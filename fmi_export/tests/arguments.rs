@@ -93,7 +93,7 @@ fn null_arrays_with_a_count_are_errors_and_without_are_fine() {
     let i = stepping(&fmu, "nulls");
     let a = *i.api();
     let c = i.raw();
-    let v = [vr::U];
+    let v = [vr::U.0];
     // SAFETY: live component; pointers valid or NULL as stated.
     unsafe {
         assert_eq!(
@@ -200,7 +200,7 @@ fn only_settable_variables_can_be_set() {
     let fmu = fmu();
     // Outputs never.
     let mut i = instance(&fmu, "out");
-    assert_eq!(i.set_real(&[vr::Y], &[1.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr::Y.0], &[1.0]), Status::Error);
     assert!(
         last_error(&i).contains("y (vr 1, causality Output"),
         "{}",
@@ -208,34 +208,34 @@ fn only_settable_variables_can_be_set() {
     );
     // Fixed parameters before initialization ends, not after.
     let mut i = instance(&fmu, "fixed");
-    assert_eq!(i.set_real(&[vr::K], &[3.0]), Status::Ok);
+    assert_eq!(i.set_real(&[vr::K.0], &[3.0]), Status::Ok);
     assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
-    assert_eq!(i.set_real(&[vr::K], &[4.0]), Status::Ok);
-    assert_eq!(i.set_integer(&[vr::MODE], &[1]), Status::Ok);
+    assert_eq!(i.set_real(&[vr::K.0], &[4.0]), Status::Ok);
+    assert_eq!(i.set_integer(&[vr::MODE.0], &[1]), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
-    assert_eq!(i.reals(&[vr::K]), [4.0]);
-    assert_eq!(i.set_real(&[vr::K], &[5.0]), Status::Error);
+    assert_eq!(i.reals(&[vr::K.0]), [4.0]);
+    assert_eq!(i.set_real(&[vr::K.0], &[5.0]), Status::Error);
     assert!(last_error(&i).contains(
         "k (vr 2, causality Parameter, variability Fixed) cannot be set in state StepComplete"
     ));
     // Tunable parameters and inputs also between steps.
     let mut i = stepping(&fmu, "tunable");
-    assert_eq!(i.set_real(&[vr::TAU, vr::U], &[0.25, 1.0]), Status::Ok);
-    assert_eq!(i.set_boolean(&[vr::FROZEN], &[true]), Status::Ok);
-    assert_eq!(i.reals(&[vr::TAU, vr::U]), [0.25, 1.0]);
+    assert_eq!(i.set_real(&[vr::TAU.0, vr::U.0], &[0.25, 1.0]), Status::Ok);
+    assert_eq!(i.set_boolean(&[vr::FROZEN.0], &[true]), Status::Ok);
+    assert_eq!(i.reals(&[vr::TAU.0, vr::U.0]), [0.25, 1.0]);
 }
 
 #[test]
 fn a_refused_set_changes_nothing() {
     let fmu = fmu();
     let mut i = instance(&fmu, "atomic");
-    assert_eq!(i.set_real(&[vr::U, vr::K], &[1.0, -1.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr::U.0, vr::K.0], &[1.0, -1.0]), Status::Error);
     assert_eq!(i.reset(), Status::Ok);
     assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     // u keeps its start value 0 although it came first in the refused call.
-    assert_eq!(i.reals(&[vr::U, vr::K]), [0.0, 2.0]);
+    assert_eq!(i.reals(&[vr::U.0, vr::K.0]), [0.0, 2.0]);
 }
 
 #[test]
@@ -243,32 +243,32 @@ fn reals_must_be_finite_and_within_bounds() {
     let fmu = fmu();
     let cases = [
         (
-            vr::U,
+            vr::U.0,
             f64::NAN,
             "fmi2SetReal: u (vr 0) = NaN is not a finite number",
         ),
         (
-            vr::U,
+            vr::U.0,
             f64::INFINITY,
             "fmi2SetReal: u (vr 0) = inf is not a finite number",
         ),
         (
-            vr::U,
+            vr::U.0,
             f64::NEG_INFINITY,
             "fmi2SetReal: u (vr 0) = -inf is not a finite number",
         ),
         (
-            vr::U,
+            vr::U.0,
             100.5,
             "fmi2SetReal: u (vr 0) = 100.5 is above its maximum 100",
         ),
         (
-            vr::U,
+            vr::U.0,
             -101.0,
             "fmi2SetReal: u (vr 0) = -101 is below its minimum -100",
         ),
         (
-            vr::TAU,
+            vr::TAU.0,
             0.0,
             "fmi2SetReal: tau (vr 3) = 0 is below its minimum 0.001",
         ),
@@ -280,7 +280,7 @@ fn reals_must_be_finite_and_within_bounds() {
     }
     let mut i = stepping(&fmu, "edges");
     assert_eq!(
-        i.set_real(&[vr::U, vr::TAU], &[100.0, 1e-3]),
+        i.set_real(&[vr::U.0, vr::TAU.0], &[100.0, 1e-3]),
         Status::Ok,
         "bounds are inclusive"
     );
@@ -290,21 +290,21 @@ fn reals_must_be_finite_and_within_bounds() {
 fn integers_and_booleans_are_validated() {
     let fmu = fmu();
     let mut i = instance(&fmu, "int");
-    assert_eq!(i.set_integer(&[vr::MODE], &[2]), Status::Error);
+    assert_eq!(i.set_integer(&[vr::MODE.0], &[2]), Status::Error);
     assert_eq!(
         last_error(&i),
         "fmi2SetInteger: mode (vr 0) = 2 is above its maximum 1"
     );
     let mut i = stepping(&fmu, "bool");
-    assert_eq!(i.set_boolean_raw(&[vr::FROZEN], &[2]), Status::Error);
+    assert_eq!(i.set_boolean_raw(&[vr::FROZEN.0], &[2]), Status::Error);
     assert_eq!(
         last_error(&i),
         "fmi2SetBoolean: frozen (vr 0) = 2 is neither fmi2False (0) nor fmi2True (1)"
     );
     let mut i = stepping(&fmu, "bool-ok");
-    assert_eq!(i.set_boolean_raw(&[vr::FROZEN], &[1]), Status::Ok);
+    assert_eq!(i.set_boolean_raw(&[vr::FROZEN.0], &[1]), Status::Ok);
     let mut out = [7];
-    assert_eq!(i.get_boolean(&[vr::FROZEN], &mut out), Status::Ok);
+    assert_eq!(i.get_boolean(&[vr::FROZEN.0], &mut out), Status::Ok);
     assert_eq!(out, [1]);
 }
 

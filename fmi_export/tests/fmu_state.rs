@@ -134,7 +134,7 @@ fn a_rejected_input_is_undone_by_restoring_the_saved_state() {
     let mut i = stepping(&fmu, "nan");
     run(&mut i, 0.0, H, 20, signal);
     let saved = i.get_state().unwrap();
-    assert_eq!(i.set_real(&[vr::U], &[f64::NAN]), Status::Error);
+    assert_eq!(i.set_real(&[vr::U.0], &[f64::NAN]), Status::Error);
     assert_eq!(
         last_error(&i),
         "fmi2SetReal: u (vr 0) = NaN is not a finite number"

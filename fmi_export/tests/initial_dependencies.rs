@@ -6,21 +6,9 @@ use fmi_export::initial_dependencies::{base, check, set};
 use fmi_export::{FmuModel, Log, ModelError, Values};
 use model_description::{Knowns, ModelDescription, ModelInfo, Start, Variable};
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Affine",
-    model_identifier: "Affine",
-    description: "",
-    author: "",
-    version: "",
-    copyright: "",
-    license: "",
-    generation_tool: "",
-    default_start_time: 0.0,
-    default_stop_time: 1.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-3,
-    log_categories: &[],
-};
+/// The tables are built per test (each with other dependency lists), so they are
+/// `numbered` arrays rather than one `variables!` table.
+static INFO: ModelInfo = fmi_export::project_info("Affine", "", "");
 
 /// y = a u (+ b when `shifted`), z = b, w undeclared.
 fn variables(y: Knowns, z: Knowns, w: Option<Knowns>) -> Vec<Variable> {

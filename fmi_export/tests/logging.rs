@@ -13,7 +13,7 @@ fn every_message_is_passed_as_an_argument_of_percent_s() {
     let mut i = fmu.instantiate_with(&o).unwrap();
     assert_eq!(i.initialize(0.0, None), Status::Ok);
     assert_eq!(
-        i.set_real(&[vr::U], &[first_order::REFUSED_INPUT]),
+        i.set_real(&[vr::U.0], &[first_order::REFUSED_INPUT]),
         Status::Ok
     );
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);

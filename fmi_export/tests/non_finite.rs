@@ -2,30 +2,17 @@
 //! (`fmi2Error`, naming the variable) instead of handing it to the host as a value, in each
 //! of the three places a model computes values.
 
-use fmi_export::{FmuModel, LOG_CATEGORIES, Log, ModelError, Values};
+use fmi_export::{FmuModel, Log, ModelError, Values};
 use fmi_host::{Fmu, Status};
 use model_description::{ModelDescription, ModelInfo, Variable};
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Divider",
-    model_identifier: "divider",
-    description: "",
-    author: "",
-    version: "",
-    copyright: "",
-    license: "",
-    generation_tool: "",
-    default_start_time: 0.0,
-    default_stop_time: 1.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-2,
-    log_categories: LOG_CATEGORIES,
-};
-static VARIABLES: [Variable; 3] = model_description::numbered([
-    Variable::real_input("u", 1.0),
-    Variable::real_output("y").depends_on(&["u"]),
-    Variable::real_output("z"),
-]);
+static INFO: ModelInfo = fmi_export::project_info("divider", "", "");
+model_description::variables! {
+    static VARIABLES;
+    U: Real = Variable::real_input("u", 1.0),
+    Y: Real = Variable::real_output("y").depends_on(&["u"]),
+    Z: Real = Variable::real_output("z"),
+}
 static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
     variables: &VARIABLES,
@@ -43,12 +30,12 @@ impl FmuModel for Divider {
         Divider
     }
     fn initialize(&mut self, v: &mut Values, _: f64, _: &mut dyn Log) -> Result<(), ModelError> {
-        v.reals[1] = 1.0 / v.reals[0];
-        v.reals[2] = 0.0;
+        v[Y] = 1.0 / v[U];
+        v[Z] = 0.0;
         Ok(())
     }
     fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        v.reals[1] = 1.0 / v.reals[0];
+        v[Y] = 1.0 / v[U];
         Ok(())
     }
     fn do_step(
@@ -58,7 +45,7 @@ impl FmuModel for Divider {
         _: f64,
         _: &mut dyn Log,
     ) -> Result<(), ModelError> {
-        v.reals[2] = 1.0 / v.reals[0];
+        v[Z] = 1.0 / v[U];
         Ok(())
     }
 }
@@ -79,7 +66,7 @@ fn non_finite_values_computed_by_the_model_are_errors() {
 
     // In initialization.
     let mut i = fmu.instantiate("init", &guid).unwrap();
-    assert_eq!(i.set_real(&[0], &[0.0]), Status::Ok);
+    assert_eq!(i.set_real(&[U.0], &[0.0]), Status::Ok);
     assert_eq!(i.initialize(0.0, None), Status::Error);
     assert!(
         last_error(&i).contains("fmi2ExitInitializationMode: the model computed y (vr 1) = inf"),
@@ -90,8 +77,8 @@ fn non_finite_values_computed_by_the_model_are_errors() {
     // In the output update after a Set.
     let mut i = fmu.instantiate("update", &guid).unwrap();
     assert_eq!(i.initialize(0.0, None), Status::Ok);
-    assert_eq!(i.set_real(&[0], &[0.0]), Status::Ok);
-    assert_eq!(i.get_real(&[1], &mut [0.0]), Status::Error);
+    assert_eq!(i.set_real(&[U.0], &[0.0]), Status::Ok);
+    assert_eq!(i.get_real(&[Y.0], &mut [0.0]), Status::Error);
     assert!(
         last_error(&i).contains("fmi2GetReal: the model computed y (vr 1) = inf"),
         "{}",
@@ -102,7 +89,7 @@ fn non_finite_values_computed_by_the_model_are_errors() {
     let mut i = fmu.instantiate("step", &guid).unwrap();
     assert_eq!(i.initialize(0.0, None), Status::Ok);
     let saved = i.get_state().unwrap();
-    assert_eq!(i.set_real(&[0], &[-0.0]), Status::Ok);
+    assert_eq!(i.set_real(&[U.0], &[-0.0]), Status::Ok);
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);
     assert!(
         last_error(&i).contains("the model computed"),
@@ -111,6 +98,6 @@ fn non_finite_values_computed_by_the_model_are_errors() {
     );
     assert_eq!(i.set_state(&saved), Status::Ok);
     assert_eq!(i.do_step(0.0, 0.1), Status::Ok);
-    assert_eq!(i.reals(&[2]), [1.0]);
+    assert_eq!(i.reals(&[Z.0]), [1.0]);
     assert_eq!(i.free_state(saved), Status::Ok);
 }

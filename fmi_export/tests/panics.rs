@@ -1,7 +1,7 @@
 //! Panics where no instance exists yet (`fmi2Instantiate`) or any more (`fmi2FreeInstance`)
 //! are caught too. A model that panics on demand, exported into this test binary.
 
-use fmi_export::{FmuModel, LOG_CATEGORIES, Log, ModelError, Values};
+use fmi_export::{FmuModel, Log, ModelError, Values};
 use fmi_host::{Fmu, Status};
 use model_description::{ModelDescription, ModelInfo, Variable};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -9,22 +9,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 static PANIC_IN_NEW: AtomicBool = AtomicBool::new(false);
 static PANIC_IN_DROP: AtomicBool = AtomicBool::new(false);
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Panicky",
-    model_identifier: "panicky",
-    description: "",
-    author: "",
-    version: "",
-    copyright: "",
-    license: "",
-    generation_tool: "",
-    default_start_time: 0.0,
-    default_stop_time: 1.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-2,
-    log_categories: LOG_CATEGORIES,
-};
-static VARIABLES: [Variable; 1] = model_description::numbered([Variable::real_output("y")]);
+static INFO: ModelInfo = fmi_export::project_info("panicky", "", "");
+model_description::variables! {
+    static VARIABLES;
+    /// Never read or written: the model only panics, but a table needs a variable.
+    #[allow(dead_code)]
+    Y: Real = Variable::real_output("y"),
+}
 static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
     variables: &VARIABLES,

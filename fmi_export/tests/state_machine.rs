@@ -54,16 +54,16 @@ fn invoke(
             Call::ExitInitializationMode => i.exit_initialization_mode(),
             Call::Terminate => i.terminate(),
             Call::Reset => i.reset(),
-            Call::GetReal => i.get_real(&[vr::Y], &mut [0.0]),
-            Call::GetInteger => i.get_integer(&[vr::STEPS], &mut [0]),
-            Call::GetBoolean => i.get_boolean(&[vr::SATURATED], &mut [0]),
+            Call::GetReal => i.get_real(&[vr::Y.0], &mut [0.0]),
+            Call::GetInteger => i.get_integer(&[vr::STEPS.0], &mut [0]),
+            Call::GetBoolean => i.get_boolean(&[vr::SATURATED.0], &mut [0]),
             Call::GetString => Status::from_raw(api.fmi2GetString.unwrap()(
                 c,
                 std::ptr::null(),
                 0,
                 std::ptr::null_mut(),
             )),
-            Call::SetReal => i.set_real(&[vr::U], &[1.0]),
+            Call::SetReal => i.set_real(&[vr::U.0], &[1.0]),
             Call::SetInteger => i.set_integer(&[], &[]),
             Call::SetBoolean => i.set_boolean(&[], &[]),
             Call::SetString => Status::from_raw(api.fmi2SetString.unwrap()(
@@ -216,10 +216,10 @@ fn after_an_error_only_recovery_works_and_reset_recovers() {
     assert_eq!(i.do_step(0.0, -1.0), Status::Error);
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);
     assert_eq!(last_error(&i), "fmi2DoStep is not allowed in state Error");
-    assert_eq!(i.set_real(&[vr::U], &[1.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr::U.0], &[1.0]), Status::Error);
     assert_eq!(i.terminate(), Status::Error);
     assert!(
-        i.get_real(&[vr::Y], &mut [0.0]).is_success(),
+        i.get_real(&[vr::Y.0], &mut [0.0]).is_success(),
         "debug reads allowed"
     );
     assert_eq!(i.reset(), Status::Ok);

@@ -15,11 +15,11 @@ fn the_model_is_stepped_exactly() {
     let mut i = stepping(&fmu, "exact");
     let (k, tau, h) = (2.0, 0.5, 0.01);
     run(&mut i, 0.0, h, 100, |_| 1.0);
-    let y = i.reals(&[vr::Y])[0];
+    let y = i.reals(&[vr::Y.0])[0];
     let t: f64 = (0..100).fold(0.0, |t, _| t + h);
     assert!((y - k * (1.0 - (-t / tau).exp())).abs() < 1e-12, "y = {y}");
     let mut steps = [0];
-    assert_eq!(i.get_integer(&[vr::STEPS], &mut steps), Status::Ok);
+    assert_eq!(i.get_integer(&[vr::STEPS.0], &mut steps), Status::Ok);
     assert_eq!(steps, [100]);
 }
 
@@ -127,10 +127,10 @@ fn outputs_follow_inputs_lazily_between_steps() {
     let fmu = fmu();
     let mut i = stepping(&fmu, "lazy");
     assert_eq!(i.do_step(0.0, 0.1), Status::Ok);
-    let y = i.reals(&[vr::Y])[0];
-    assert_eq!(i.set_real(&[vr::U], &[3.0]), Status::Ok);
+    let y = i.reals(&[vr::Y.0])[0];
+    assert_eq!(i.set_real(&[vr::U.0], &[3.0]), Status::Ok);
     // y_direct = k·u + x reflects the new u at the same communication point; y does not.
-    assert_eq!(i.reals(&[vr::Y_DIRECT, vr::Y]), [2.0 * 3.0 + y, y]);
+    assert_eq!(i.reals(&[vr::Y_DIRECT.0, vr::Y.0]), [2.0 * 3.0 + y, y]);
 }
 
 #[test]
@@ -139,12 +139,12 @@ fn outputs_read_in_initialization_mode_are_consistent() {
     let mut i = instance(&fmu, "init");
     assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
-    assert_eq!(i.set_real(&[vr::X0, vr::U], &[1.5, 2.0]), Status::Ok);
-    assert_eq!(i.reals(&[vr::Y, vr::Y_DIRECT]), [1.5, 2.0 * 2.0 + 1.5]);
-    assert_eq!(i.set_real(&[vr::U], &[-1.0]), Status::Ok); // y_direct = k·u + x0
-    assert_eq!(i.reals(&[vr::Y_DIRECT]), [-2.0 + 1.5]);
+    assert_eq!(i.set_real(&[vr::X0.0, vr::U.0], &[1.5, 2.0]), Status::Ok);
+    assert_eq!(i.reals(&[vr::Y.0, vr::Y_DIRECT.0]), [1.5, 2.0 * 2.0 + 1.5]);
+    assert_eq!(i.set_real(&[vr::U.0], &[-1.0]), Status::Ok); // y_direct = k·u + x0
+    assert_eq!(i.reals(&[vr::Y_DIRECT.0]), [-2.0 + 1.5]);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
-    assert_eq!(i.reals(&[vr::Y, vr::Y_DIRECT]), [1.5, -2.0 + 1.5]);
+    assert_eq!(i.reals(&[vr::Y.0, vr::Y_DIRECT.0]), [1.5, -2.0 + 1.5]);
 }
 
 #[test]
@@ -152,7 +152,7 @@ fn a_model_error_fails_the_step_with_the_models_message() {
     let fmu = fmu();
     let mut i = stepping(&fmu, "model-error");
     assert_eq!(
-        i.set_real(&[vr::U], &[first_order::REFUSED_INPUT]),
+        i.set_real(&[vr::U.0], &[first_order::REFUSED_INPUT]),
         Status::Ok
     );
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);
@@ -176,11 +176,11 @@ fn a_panic_in_the_model_becomes_an_error_and_the_run_can_be_restored() {
     assert_eq!(i.set_state(&saved), Status::Ok);
 
     assert_eq!(
-        i.set_real(&[vr::U], &[first_order::PANIC_INPUT]),
+        i.set_real(&[vr::U.0], &[first_order::PANIC_INPUT]),
         Status::Ok
     );
     // The lazy update of y_direct panics first: in fmi2GetReal.
-    assert_eq!(i.get_real(&[vr::Y_DIRECT], &mut [0.0]), Status::Error);
+    assert_eq!(i.get_real(&[vr::Y_DIRECT.0], &mut [0.0]), Status::Error);
     let message = last_error(&i);
     assert!(
         message.starts_with("fmi2GetReal: panic: test model: magic input u = 13"),
@@ -189,7 +189,7 @@ fn a_panic_in_the_model_becomes_an_error_and_the_run_can_be_restored() {
     assert!(message.ends_with("the instance is now in state Error"));
     assert_eq!(i.set_state(&saved), Status::Ok);
     assert_eq!(
-        i.set_real(&[vr::U], &[first_order::PANIC_INPUT]),
+        i.set_real(&[vr::U.0], &[first_order::PANIC_INPUT]),
         Status::Ok
     );
     assert_eq!(i.do_step(0.3, 0.1), Status::Error);
@@ -205,7 +205,7 @@ fn a_panic_in_the_model_becomes_an_error_and_the_run_can_be_restored() {
 fn a_model_warning_makes_the_call_return_warning() {
     let fmu = fmu();
     let mut i = stepping(&fmu, "warn");
-    assert_eq!(i.set_real(&[vr::U], &[100.0]), Status::Ok);
+    assert_eq!(i.set_real(&[vr::U.0], &[100.0]), Status::Ok);
     // x → k·u = 200 with tau = 0.5: |x| passes 50 within a second.
     let mut t = 0.0;
     let mut statuses = Vec::new();

@@ -60,7 +60,7 @@ pub fn run(
     let mut t = t0;
     (0..n)
         .map(|k| {
-            assert_eq!(i.set_real(&[vr::U], &[u(k)]), Status::Ok);
+            assert_eq!(i.set_real(&[vr::U.0], &[u(k)]), Status::Ok);
             assert_eq!(i.do_step(t, h), Status::Ok, "{:?}", i.messages());
             t += h;
             snapshot_bits(i)

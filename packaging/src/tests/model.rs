@@ -2,44 +2,36 @@
 //! files the way a real describe binary does.
 use std::path::PathBuf;
 
-use model_description::{LogCategory, ModelDescription, ModelInfo, Variable};
+use model_description::{ModelDescription, ModelInfo};
 
 use crate::fmus::Fmu;
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "PackagingTest",
-    model_identifier: "PackagingTest",
-    description: "A mass on a spring, declared to test packaging",
-    author: "tests",
-    version: "0.1.0",
-    copyright: "",
-    license: "MIT OR Apache-2.0",
-    generation_tool: "packaging tests",
-    default_start_time: 0.0,
-    default_stop_time: 5.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-3,
-    log_categories: &[LogCategory {
-        name: "logEvents",
-        description: "events",
-    }],
-};
+static INFO: ModelInfo = fmi_export::project_info(
+    "PackagingTest",
+    "A mass on a spring, declared to test packaging",
+    "0.1.0",
+);
 
-static VARIABLES: [Variable; 7] = [
-    Variable::real_parameter("m", 0, 2.0).unit("kg").min(1e-3),
-    Variable::real_parameter("k", 1, 40.0).unit("N/m").min(0.0),
-    Variable::integer_parameter("seed", 0, 7),
-    Variable::boolean_parameter("damped", 0, false),
-    Variable::real_input("f", 2, 0.0).unit("N"),
-    Variable::real_output("x", 3).unit("m"),
-    Variable::real_output("a", 4)
-        .unit("m/s2")
-        .depends_on(&["f"]),
-];
+/// No model reads the handles: packaging needs the declaration only.
+#[allow(dead_code)]
+mod declared {
+    use model_description::Variable;
+
+    model_description::variables! {
+        pub static VARIABLES;
+        M: Real = Variable::real_parameter("m", 2.0).unit("kg").min(1e-3),
+        K: Real = Variable::real_parameter("k", 40.0).unit("N/m").min(0.0),
+        SEED: Integer = Variable::integer_parameter("seed", 7),
+        DAMPED: Boolean = Variable::boolean_parameter("damped", false),
+        F: Real = Variable::real_input("f", 0.0).unit("N"),
+        X: Real = Variable::real_output("x").unit("m"),
+        A: Real = Variable::real_output("a").unit("m/s2").depends_on(&["f"]),
+    }
+}
 
 pub static TEST_FMU: ModelDescription = ModelDescription {
     info: &INFO,
-    variables: &VARIABLES,
+    variables: &declared::VARIABLES,
 };
 
 pub const TABLE_ENTRY: Fmu = Fmu {

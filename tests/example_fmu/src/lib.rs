@@ -2,41 +2,31 @@
 //! (none is needed, so a tunable rate stands in), a parameter and an output, built by
 //! following docs/adding-an-fmu.md.
 
-use fmi_export::{FmuModel, LOG_CATEGORIES, Log, ModelError, Values};
-use model_description::{ModelDescription, ModelInfo, Variable};
+use fmi_export::{FmuModel, Log, ModelError, Values, project_info};
+use model_description::{ModelDescription, ModelInfo, Variable, variables};
 use serde::{Deserialize, Serialize};
 
-/// Value references, dense per type: the Reals in table order.
-pub mod vr {
-    pub const X: u32 = 0;
-    pub const K: u32 = 1;
-    pub const X0: u32 = 2;
-}
-
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Decay",
-    model_identifier: "Decay",
-    description: "Exponential decay dx/dt = -k x (the example of docs/adding-an-fmu.md)",
-    author: "AerialArm developers",
-    version: env!("CARGO_PKG_VERSION"),
-    copyright: "",
-    license: "MIT OR Apache-2.0",
-    generation_tool: "aerial_arm fmi_export",
-    default_start_time: 0.0,
-    default_stop_time: 1.0,
-    default_tolerance: 1e-6,
-    default_step_size: 1e-2,
-    log_categories: LOG_CATEGORIES,
-};
-
-static VARIABLES: [Variable; 3] = [
-    Variable::real_output("x", vr::X).describe("The decaying quantity"),
-    Variable::real_parameter("k", vr::K, 1.0)
+variables! {
+    /// The table, in `ModelVariables` order; each name is the handle the model indexes with.
+    pub static VARIABLES;
+    X: Real = Variable::real_output("x").describe("The decaying quantity"),
+    K: Real = Variable::real_parameter("k", 1.0)
         .min(0.0)
         .unit("1/s")
         .describe("Decay rate"),
-    Variable::real_parameter("x0", vr::X0, 1.0).describe("Initial value of x"),
-];
+    X0: Real = Variable::real_parameter("x0", 1.0).describe("Initial value of x"),
+}
+
+/// A decay is over in a second at the rates of interest, so the default experiment is short.
+static INFO: ModelInfo = ModelInfo {
+    default_stop_time: 1.0,
+    default_step_size: 1e-2,
+    ..project_info(
+        "Decay",
+        "Exponential decay dx/dt = -k x (the example of docs/adding-an-fmu.md)",
+        env!("CARGO_PKG_VERSION"),
+    )
+};
 
 pub static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
@@ -58,7 +48,7 @@ impl FmuModel for Decay {
     }
 
     fn initialize(&mut self, v: &mut Values, _t0: f64, _: &mut dyn Log) -> Result<(), ModelError> {
-        v.reals[vr::X as usize] = v.reals[vr::X0 as usize];
+        v[X] = v[X0];
         Ok(())
     }
 
@@ -73,7 +63,7 @@ impl FmuModel for Decay {
         h: f64,
         _: &mut dyn Log,
     ) -> Result<(), ModelError> {
-        v.reals[vr::X as usize] *= (-v.reals[vr::K as usize] * h).exp();
+        v[X] *= (-v[K] * h).exp();
         Ok(())
     }
 }

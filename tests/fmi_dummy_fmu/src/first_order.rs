@@ -2,29 +2,9 @@
 //! handles, and magic inputs that make it panic or fail so the layer's handling of both can
 //! be tested. Shared by fmi_export's tests and the thin crate `fmi_dummy_fmu_cdylib`.
 
-use fmi_export::{FmuModel, LOG_CATEGORIES, Log, ModelError, Severity, Values};
-use model_description::{
-    Causality, Initial, ModelDescription, ModelInfo, Start, VarType, Variability, Variable,
-};
+use fmi_export::{FmuModel, Log, ModelError, Severity, Values, project_info};
+use model_description::{ModelDescription, ModelInfo};
 use serde::{Deserialize, Serialize};
-
-/// Value references (dense per type).
-pub mod vr {
-    pub const U: u32 = 0;
-    pub const Y: u32 = 1;
-    pub const K: u32 = 2;
-    pub const TAU: u32 = 3;
-    pub const Y_DIRECT: u32 = 4;
-    pub const X0: u32 = 5;
-    /// Integer parameter: 0 = exact discretization, 1 = explicit Euler.
-    pub const MODE: u32 = 0;
-    /// Integer output: steps taken.
-    pub const STEPS: u32 = 1;
-    /// Boolean tunable parameter: hold the state.
-    pub const FROZEN: u32 = 0;
-    /// Boolean output: |x| ≥ [`super::SATURATION`].
-    pub const SATURATED: u32 = 1;
-}
 
 /// An input the model panics on (in `update_outputs` and `do_step`).
 pub const PANIC_INPUT: f64 = 13.0;
@@ -36,57 +16,62 @@ pub const REFUSED_MESSAGE: &str = "u = 42 is refused: 100% %s %n %d";
 pub const WARN_LEVEL: f64 = 50.0;
 pub const SATURATION: f64 = 10.0;
 
+/// The variables and their handles (`vr::U` is the Real input `u`; `vr::U.0` its value
+/// reference, for calls through a host).
+pub mod vr {
+    use model_description::{Causality, Initial, Start, VarType, Variability, Variable};
+
+    model_description::variables! {
+        /// The table, in `ModelVariables` order.
+        pub static VARIABLES;
+        U: Real = Variable::real_input("u", 0.0).min(-100.0).max(100.0),
+        Y: Real = Variable::real_output("y"),
+        K: Real = Variable::real_parameter("k", 2.0).min(0.0),
+        TAU: Real = Variable::real_parameter("tau", 0.5).min(1e-3).tunable(),
+        Y_DIRECT: Real = Variable::real_output("y_direct").depends_on(&["u"]),
+        X0: Real = Variable::real_parameter("x0", 0.0),
+        /// 0 = exact discretization, 1 = explicit Euler.
+        MODE: Integer = Variable::integer_parameter("mode", 0).min(0.0).max(1.0),
+        /// Steps taken: the one discrete Integer output, which no constructor makes.
+        STEPS: Integer = Variable {
+            name: "steps",
+            vr: 0,
+            ty: VarType::Integer,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            start: Start::None,
+            unit: None,
+            min: None,
+            max: None,
+            description: "Steps taken",
+            depends_on: &[],
+            // None taken yet.
+            initial_depends_on: Some(&[]),
+        },
+        /// Tunable: hold the state.
+        FROZEN: Boolean = Variable::boolean_parameter("frozen", false).tunable(),
+        /// |x| ≥ [`super::SATURATION`].
+        SATURATED: Boolean = Variable::boolean_output("saturated"),
+    }
+}
+
+/// A test model's experiment is a second at 10 ms; its name differs from its identifier so
+/// that tests tell the two apart.
 static INFO: ModelInfo = ModelInfo {
     model_name: "FirstOrder",
-    model_identifier: "fmi_dummy_fmu",
-    description: "Test model: first-order lag",
-    author: "AerialArm developers",
-    version: "0.1.0",
-    copyright: "",
-    license: "MIT OR Apache-2.0",
-    generation_tool: "fmi_export",
-    default_start_time: 0.0,
     default_stop_time: 1.0,
-    default_tolerance: 1e-6,
     default_step_size: 1e-2,
-    log_categories: LOG_CATEGORIES,
+    ..project_info(
+        "fmi_dummy_fmu",
+        "Test model: first-order lag",
+        env!("CARGO_PKG_VERSION"),
+    )
 };
-
-static VARIABLES: [Variable; 10] = [
-    Variable::real_input("u", vr::U, 0.0).min(-100.0).max(100.0),
-    Variable::real_output("y", vr::Y),
-    Variable::real_parameter("k", vr::K, 2.0).min(0.0),
-    Variable::real_parameter("tau", vr::TAU, 0.5)
-        .min(1e-3)
-        .tunable(),
-    Variable::real_output("y_direct", vr::Y_DIRECT).depends_on(&["u"]),
-    Variable::real_parameter("x0", vr::X0, 0.0),
-    Variable::integer_parameter("mode", vr::MODE, 0)
-        .min(0.0)
-        .max(1.0),
-    Variable {
-        name: "steps",
-        vr: vr::STEPS,
-        ty: VarType::Integer,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        initial: Some(Initial::Calculated),
-        start: Start::None,
-        unit: None,
-        min: None,
-        max: None,
-        description: "Steps taken",
-        depends_on: &[],
-        // None taken yet.
-        initial_depends_on: Some(&[]),
-    },
-    Variable::boolean_parameter("frozen", vr::FROZEN, false).tunable(),
-    Variable::boolean_output("saturated", vr::SATURATED),
-];
 
 static DESCRIPTION: ModelDescription = ModelDescription {
     info: &INFO,
-    variables: &VARIABLES,
+    variables: &vr::VARIABLES,
 };
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -95,21 +80,17 @@ pub struct FirstOrder {
     steps: i32,
 }
 
-fn real(v: &Values, vr: u32) -> f64 {
-    v.reals[vr as usize]
-}
-
 impl FirstOrder {
     fn write_outputs(&self, v: &mut Values) {
-        let direct = real(v, vr::K) * real(v, vr::U) + self.x;
-        v.reals[vr::Y as usize] = self.x;
-        v.reals[vr::Y_DIRECT as usize] = direct;
-        v.integers[vr::STEPS as usize] = self.steps;
-        v.booleans[vr::SATURATED as usize] = self.x.abs() >= SATURATION;
+        let direct = v[vr::K] * v[vr::U] + self.x;
+        v[vr::Y] = self.x;
+        v[vr::Y_DIRECT] = direct;
+        v[vr::STEPS] = self.steps;
+        v[vr::SATURATED] = self.x.abs() >= SATURATION;
     }
 
     fn check_magic(v: &Values, method: &str) {
-        let u = real(v, vr::U);
+        let u = v[vr::U];
         if u == PANIC_INPUT {
             panic!("test model: magic input u = {u} in {method}");
         }
@@ -131,7 +112,7 @@ impl FmuModel for FirstOrder {
         start_time: f64,
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
-        self.x = real(values, vr::X0);
+        self.x = values[vr::X0];
         self.steps = 0;
         log.log(
             Severity::Event,
@@ -155,14 +136,14 @@ impl FmuModel for FirstOrder {
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         Self::check_magic(values, "do_step");
-        let u = real(values, vr::U);
+        let u = values[vr::U];
         if u == REFUSED_INPUT {
             return Err(ModelError::new(REFUSED_MESSAGE));
         }
-        if !values.booleans[vr::FROZEN as usize] {
-            let target = real(values, vr::K) * u;
-            let tau = real(values, vr::TAU);
-            self.x = match values.integers[vr::MODE as usize] {
+        if !values[vr::FROZEN] {
+            let target = values[vr::K] * u;
+            let tau = values[vr::TAU];
+            self.x = match values[vr::MODE] {
                 0 => target + (self.x - target) * (-h / tau).exp(),
                 _ => self.x + h * (target - self.x) / tau,
             };

@@ -14,22 +14,22 @@ fn main() {
         .instantiate("bench", &FirstOrder::description().guid())
         .unwrap();
     assert_eq!(i.initialize(0.0, None), Status::Ok);
-    let set = [vr::U, vr::TAU, vr::U];
+    let set = [vr::U.0, vr::TAU.0, vr::U.0];
     let get = [
-        vr::Y,
-        vr::Y_DIRECT,
-        vr::U,
-        vr::K,
-        vr::TAU,
-        vr::X0,
-        vr::Y,
-        vr::Y_DIRECT,
-        vr::U,
-        vr::K,
-        vr::TAU,
-        vr::X0,
-        vr::Y,
-        vr::Y_DIRECT,
+        vr::Y.0,
+        vr::Y_DIRECT.0,
+        vr::U.0,
+        vr::K.0,
+        vr::TAU.0,
+        vr::X0.0,
+        vr::Y.0,
+        vr::Y_DIRECT.0,
+        vr::U.0,
+        vr::K.0,
+        vr::TAU.0,
+        vr::X0.0,
+        vr::Y.0,
+        vr::Y_DIRECT.0,
     ];
     let mut out = [0.0; 14];
     let h = 1e-3;

@@ -27,10 +27,10 @@ fn run(i: &mut Instance<'_>, t0: f64, n: usize) -> Vec<u64> {
     (0..n)
         .map(|k| {
             let u = (0.3 * (k as f64 + t0 * 100.0)).sin() * 4.0;
-            assert_eq!(i.set_real(&[vr::U], &[u]), Status::Ok);
+            assert_eq!(i.set_real(&[vr::U.0], &[u]), Status::Ok);
             assert_eq!(i.do_step(t, h), Status::Ok);
             t += h;
-            i.reals(&[vr::Y, vr::Y_DIRECT])[0].to_bits()
+            i.reals(&[vr::Y.0, vr::Y_DIRECT.0])[0].to_bits()
         })
         .collect()
 }
@@ -51,13 +51,13 @@ fn a_run_through_the_library_matches_the_analytic_solution() {
     assert_eq!(fmu.version(), "2.0");
     assert_eq!(fmu.types_platform(), "default");
     let mut i = stepping(&fmu, "analytic");
-    assert_eq!(i.set_real(&[vr::U], &[1.0]), Status::Ok);
+    assert_eq!(i.set_real(&[vr::U.0], &[1.0]), Status::Ok);
     let mut t = 0.0;
     for _ in 0..100 {
         assert_eq!(i.do_step(t, 0.01), Status::Ok);
         t += 0.01;
     }
-    let y = i.reals(&[vr::Y])[0];
+    let y = i.reals(&[vr::Y.0])[0];
     assert!((y - 2.0 * (1.0 - (-t / 0.5f64).exp())).abs() < 1e-12, "{y}");
     assert_eq!(i.terminate(), Status::Ok);
 }
@@ -86,11 +86,11 @@ fn misuse_is_an_error_not_a_crash() {
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);
     assert!(i.logged("fmi2DoStep is not allowed in state Instantiated"));
     let mut i = stepping(&fmu, "nan");
-    assert_eq!(i.set_real(&[vr::U], &[f64::NAN]), Status::Error);
+    assert_eq!(i.set_real(&[vr::U.0], &[f64::NAN]), Status::Error);
     assert!(i.logged("u (vr 0) = NaN"));
     let mut i = stepping(&fmu, "panic");
     assert_eq!(
-        i.set_real(&[vr::U], &[first_order::PANIC_INPUT]),
+        i.set_real(&[vr::U.0], &[first_order::PANIC_INPUT]),
         Status::Ok
     );
     assert_eq!(i.do_step(0.0, 0.1), Status::Error);

@@ -7,7 +7,8 @@ pub mod pass_through;
 pub use pass_through::{Declaration, PassThrough, real_vrs};
 
 /// Declares, in the invoking crate, `description()` and the model type `$model`: the
-/// variables of `$variables::DESCRIPTION` under the model name and identifier `$name`.
+/// variables of `$variables::DESCRIPTION` under the model name and identifier `$name`, with
+/// the project's model-level facts (`fmi_export::project_info`).
 #[macro_export]
 macro_rules! pass_through_fmu {
     ($model:ident, $variables:path, $name:literal, $what:literal) => {
@@ -15,12 +16,8 @@ macro_rules! pass_through_fmu {
             use model_description::{ModelDescription, ModelInfo};
             use $variables as declared;
 
-            static INFO: ModelInfo = ModelInfo {
-                model_name: $name,
-                model_identifier: $name,
-                description: $what,
-                ..declared::INFO
-            };
+            static INFO: ModelInfo =
+                fmi_export::project_info($name, $what, env!("CARGO_PKG_VERSION"));
 
             pub static DESCRIPTION: ModelDescription = ModelDescription {
                 info: &INFO,
