@@ -5,6 +5,7 @@
 //! number of models link into one test or bench binary without clashing `fmi2…` symbols.
 
 pub mod model;
+pub mod planar;
 pub mod variables;
 
 pub use model::PlantFmu;

@@ -28,6 +28,11 @@ pub const DEFAULT_MAX_STEP: f64 = 2.5e-4;
 /// the host's step.
 pub const NOISE_REDRAW_RATE: f64 = 1000.0;
 
+/// The report's sensor rates [Hz]: a camera-like rate for positions and linear velocities,
+/// the IMU's and encoders' for angles and angular rates.
+pub const REPORT_RATE_POS: f64 = 30.0;
+pub const REPORT_RATE_ATT: f64 = 500.0;
+
 /// Actuator limits: hard clamps applied before the dynamics see the inputs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Limits {
@@ -41,8 +46,9 @@ pub struct Limits {
 }
 
 impl Limits {
-    /// Table I: u_t ∈ [0, 128] N, u_r ∈ [−3, 3] N m, τ ∈ [−5, 5] N m.
-    pub fn table_one() -> Self {
+    /// Table I: u_t ∈ [0, 128] N, u_r ∈ [−3, 3] N m, τ ∈ [−5, 5] N m (`const`, so FMU
+    /// variable tables can take their start values from it).
+    pub const fn table_one() -> Self {
         Limits {
             enabled: true,
             u_t_min: 0.0,
@@ -103,7 +109,7 @@ pub struct Grasp {
 
 impl Grasp {
     /// Table I: t_g = 2.67 s, m_o = 0.5 kg, T_i = 0.01 s.
-    pub fn table_one() -> Self {
+    pub const fn table_one() -> Self {
         Grasp {
             t_g: 2.67,
             m_o: 0.5,
@@ -144,7 +150,7 @@ pub struct NoiseLevels {
 }
 
 impl NoiseLevels {
-    pub fn table_two() -> Self {
+    pub const fn table_two() -> Self {
         NoiseLevels {
             pos: 0.01,
             vel: 0.02,
@@ -210,8 +216,8 @@ impl SensorConfig {
             noise_enabled: false,
             seed: 0,
             sampling_enabled: false,
-            rate_pos: 30.0,
-            rate_att: 500.0,
+            rate_pos: REPORT_RATE_POS,
+            rate_att: REPORT_RATE_ATT,
             sigma: NoiseLevels::table_two().sigma(),
         }
     }

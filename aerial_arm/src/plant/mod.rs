@@ -12,7 +12,7 @@ pub(crate) mod simulator;
 
 pub use config::{
     DEFAULT_MAX_STEP, Grasp, Limits, MAX_MAX_STEP, MAX_SENSOR_RATE, MIN_MAX_STEP,
-    NOISE_REDRAW_RATE, NoiseLevels, PlantConfig, SensorConfig,
+    NOISE_REDRAW_RATE, NoiseLevels, PlantConfig, REPORT_RATE_ATT, REPORT_RATE_POS, SensorConfig,
 };
 pub use simulator::{MAX_SUBSTEPS_PER_STEP, Plant};
 

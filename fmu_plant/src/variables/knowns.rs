@@ -12,11 +12,11 @@
 use model_description::Knowns;
 
 /// Noise on a measured channel, before its level.
-const NOISE: &[&str] = &["noise_enabled", "noise_seed"];
+pub const NOISE: &[&str] = &["noise_enabled", "noise_seed"];
 /// The arm from the PVTOL's CoM to the end effector.
-const ARM: &[&str] = &["d2x", "d2z", "dex", "dez"];
+pub const ARM: &[&str] = &["d2x", "d2z", "dex", "dez"];
 /// Case-R's θ1m is θ12, Case-E's its own coordinate.
-const JOINT: &[&str] = &["elastic_joint"];
+pub const JOINT: &[&str] = &["elastic_joint"];
 
 pub const X1: Knowns = &[&["x1_0"]];
 pub const Z1: Knowns = &[&["z1_0"]];
