@@ -13,7 +13,7 @@ use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{DESCRIPTION, vr};
+use crate::variables::*;
 
 /// The controller FMU. `controller` is `None` until `fmi2ExitInitializationMode`; `time` is
 /// the current communication point, at which `update_outputs` evaluates the law.
@@ -23,67 +23,44 @@ pub struct ControllerFmu {
     time: f64,
 }
 
-fn real(values: &Values, vr: u32) -> f64 {
-    values.reals[vr as usize]
-}
-
-fn boolean(values: &Values, vr: u32) -> bool {
-    values.booleans[vr as usize]
-}
-
-fn triple(values: &Values, first: u32) -> [f64; 3] {
-    std::array::from_fn(|i| values.reals[first as usize + i])
-}
-
-fn measurement(values: &Values) -> [f64; 10] {
-    std::array::from_fn(|i| values.reals[vr::X1 as usize + i])
-}
-
 /// The run the parameters in `values` describe (validated by `Controller::new`).
 pub fn config_from(values: &Values) -> Result<ControllerConfig, ModelError> {
-    let model = Params::from_named(boolean(values, vr::ELASTIC_JOINT), |name| {
-        values.real_named(&DESCRIPTION, name)
-    });
-    let trajectory =
-        Trajectory::from_code(values.integers[vr::TRAJECTORY as usize]).map_err(ModelError)?;
     Ok(ControllerConfig {
-        model,
-        trajectory,
-        desired_start: triple(values, vr::X1_D0),
-        t_g: real(values, vr::T_G),
-        m_o: real(values, vr::M_O),
-        known_object_mass: boolean(values, vr::KNOWN_OBJECT_MASS),
+        model: Params::from_array(values[ELASTIC_JOINT], values[MODEL]),
+        trajectory: Trajectory::from_code(values[TRAJECTORY]).map_err(ModelError)?,
+        desired_start: values[DESIRED_START],
+        t_g: values[T_G],
+        m_o: values[M_O],
+        known_object_mass: values[KNOWN_OBJECT_MASS],
         grasp_shape: GraspShape {
-            x_travel: real(values, vr::GRASP_X_TRAVEL),
-            z_amplitude: real(values, vr::GRASP_Z_AMPLITUDE),
-            z_after: real(values, vr::GRASP_Z_AFTER),
-            theta12_amplitude: real(values, vr::GRASP_THETA12_AMPLITUDE),
+            x_travel: values[GRASP_X_TRAVEL],
+            z_amplitude: values[GRASP_Z_AMPLITUDE],
+            z_after: values[GRASP_Z_AFTER],
+            theta12_amplitude: values[GRASP_THETA12_AMPLITUDE],
         },
         oscillation: Oscillation {
-            period: real(values, vr::OSC_PERIOD),
-            amplitude: real(values, vr::OSC_AMPLITUDE),
-            ramp: real(values, vr::OSC_RAMP),
-            peak_time: real(values, vr::OSC_PEAK_TIME),
+            period: values[OSC_PERIOD],
+            amplitude: values[OSC_AMPLITUDE],
+            ramp: values[OSC_RAMP],
+            peak_time: values[OSC_PEAK_TIME],
         },
-        lc_poles: triple(values, vr::LC_POLE_X1),
-        tg_poles: triple(values, vr::TG_POLE_X1),
-        u_t_floor: real(values, vr::U_T_FLOOR),
+        lc_poles: values[LC_POLES],
+        tg_poles: values[TG_POLES],
+        u_t_floor: values[U_T_FLOOR],
     })
 }
 
 fn write_outputs(out: &ControlOutputs, values: &mut Values) {
-    let first = vr::U_T as usize;
-    values.reals[first..first + 3].copy_from_slice(&out.u);
-    let first = vr::X1_D as usize;
-    values.reals[first..first + 3].copy_from_slice(&out.y_d);
-    values.booleans[vr::THRUST_FLOOR_ACTIVE as usize] = out.regularized;
+    values[COMMANDS] = out.u;
+    values[DESIRED] = out.y_d;
+    values[THRUST_FLOOR_ACTIVE] = out.regularized;
 }
 
 /// Evaluate the law at `t` on the current inputs and publish it.
 fn publish(controller: &mut Controller, t: f64, values: &mut Values) -> Result<(), ModelError> {
-    let meas = measurement(values);
-    let refs = triple(values, vr::X1_REF);
-    let out = controller.outputs(t, &meas, &refs).map_err(ModelError)?;
+    let out = controller
+        .outputs(t, &values[MEASURED], &values[REFERENCES])
+        .map_err(ModelError)?;
     write_outputs(&out, values);
     Ok(())
 }
@@ -123,10 +100,9 @@ impl FmuModel for ControllerFmu {
         let config = config_from(values)?;
         let mut controller = Controller::new(config)
             .map_err(ModelError)?
-            .with_zoh_compensation(boolean(values, vr::ZOH_COMPENSATION));
-        let meas = measurement(values);
+            .with_zoh_compensation(values[ZOH_COMPENSATION]);
         controller
-            .initialize(start_time, &meas, &triple(values, vr::X1_REF))
+            .initialize(start_time, &values[MEASURED], &values[REFERENCES])
             .map_err(ModelError)?;
         if config.model.elastic_joint
             && config.trajectory == Trajectory::Grasp
@@ -172,9 +148,9 @@ impl FmuModel for ControllerFmu {
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         let controller = self.controller()?;
-        let meas = measurement(values);
-        let refs = triple(values, vr::X1_REF);
-        controller.step(t, h, &meas, &refs).map_err(ModelError)?;
+        controller
+            .step(t, h, &values[MEASURED], &values[REFERENCES])
+            .map_err(ModelError)?;
         let t_end = t + h;
         let crossed_grasp = controller.model_at(t) != controller.model_at(t_end);
         // The outputs at t + h with the inputs still held; the host's new inputs refresh

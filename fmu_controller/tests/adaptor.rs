@@ -1,17 +1,18 @@
 //! The adaptor through `FmuModel`, as the FMI layer drives it (no FFI), closed around the
 //! plain-Rust plant.
 
-mod common;
-
 use aerial_arm::control::{Controller, ControllerConfig};
 use aerial_arm::dynamics::hover_inputs;
 use aerial_arm::params::Params;
 use aerial_arm::plant::{Plant, PlantConfig};
-use common::{
-    Recorder, controls, get_bool, get_real, set_bool, set_int, set_measured, set_real, start_values,
-};
 use fmi_export::{FmuModel, Severity, Values};
 use fmu_controller::ControllerFmu;
+use fmu_controller::variables::*;
+use fmu_test_kit::Recorder;
+
+fn start_values() -> Values {
+    fmu_test_kit::start_values::<ControllerFmu>()
+}
 
 fn initialized(values: &mut Values, log: &mut Recorder) -> Result<ControllerFmu, String> {
     let mut fmu = ControllerFmu::new();
@@ -24,23 +25,23 @@ fn initialized(values: &mut Values, log: &mut Recorder) -> Result<ControllerFmu,
 fn bad_parameters_are_refused_naming_the_variable() {
     type Edit = fn(&mut Values);
     let cases: [(&str, Edit); 9] = [
-        ("lc_pole_x1", |v| set_real(v, "lc_pole_x1", 2.0)),
-        ("lc_pole_theta12", |v| set_real(v, "lc_pole_theta12", 0.0)),
-        ("tg_pole_z1", |v| set_real(v, "tg_pole_z1", 1e-9)),
-        ("trajectory", |v| set_int(v, "trajectory", 7)),
-        ("m1", |v| set_real(v, "m1", 0.0)),
+        ("lc_pole_x1", |v| v[LC_POLE_X1] = 2.0),
+        ("lc_pole_theta12", |v| v[LC_POLE_THETA12] = 0.0),
+        ("tg_pole_z1", |v| v[TG_POLE_Z1] = 1e-9),
+        ("trajectory", |v| v[TRAJECTORY] = 7),
+        ("m1", |v| v[M1] = 0.0),
         ("ke", |v| {
-            set_bool(v, "elastic_joint", true);
-            set_real(v, "ke", 0.0);
+            v[ELASTIC_JOINT] = true;
+            v[KE] = 0.0;
         }),
         ("osc_period", |v| {
-            set_int(v, "trajectory", 2);
-            set_real(v, "osc_period", 0.0);
+            v[TRAJECTORY] = 2;
+            v[OSC_PERIOD] = 0.0;
         }),
-        ("u_t_floor", |v| set_real(v, "u_t_floor", 0.0)),
+        ("u_t_floor", |v| v[U_T_FLOOR] = 0.0),
         ("m_o", |v| {
-            set_bool(v, "known_object_mass", true);
-            set_real(v, "m_o", -0.5);
+            v[KNOWN_OBJECT_MASS] = true;
+            v[M_O] = -0.5;
         }),
     ];
     for (name, edit) in cases {
@@ -59,14 +60,11 @@ fn at_rest_the_outputs_are_hover() {
         let p = Params::nominal(elastic);
         let (u, theta1m) = hover_inputs(&p, 0.4);
         let mut values = start_values();
-        set_bool(&mut values, "elastic_joint", elastic);
-        set_real(&mut values, "theta12_d0", 0.4);
-        set_measured(
-            &mut values,
-            &[0.0, 0.0, 0.0, 0.4, theta1m, 0.0, 0.0, 0.0, 0.0, 0.0],
-        );
+        values[ELASTIC_JOINT] = elastic;
+        values[THETA12_D0] = 0.4;
+        values[MEASURED] = [0.0, 0.0, 0.0, 0.4, theta1m, 0.0, 0.0, 0.0, 0.0, 0.0];
         let _fmu = initialized(&mut values, &mut Recorder::default()).unwrap();
-        let got = controls(&values);
+        let got = values[COMMANDS];
         for i in 0..3 {
             // The hover balance holds to rounding (a handful of flops on O(10) values).
             assert!(
@@ -74,8 +72,8 @@ fn at_rest_the_outputs_are_hover() {
                 "elastic={elastic}: {got:?} vs {u:?}"
             );
         }
-        assert_eq!(get_real(&values, "theta12_d"), 0.4);
-        assert!(!get_bool(&values, "thrust_floor_active"));
+        assert_eq!(values[THETA12_D], 0.4);
+        assert!(!values[THRUST_FLOOR_ACTIVE]);
     }
 }
 
@@ -91,12 +89,12 @@ fn closed_loop_through_the_adaptor_matches_the_plain_controller() {
         let mut plant = Plant::new(plant_cfg, 0.0).unwrap();
         let mut twin_plant = plant.clone();
         let mut values = start_values();
-        set_bool(&mut values, "elastic_joint", elastic);
-        set_real(&mut values, "x1_d0", 0.2);
-        set_real(&mut values, "z1_d0", -0.1);
-        set_real(&mut values, "theta12_d0", 0.3);
-        set_bool(&mut values, "zoh_compensation", zoh);
-        set_measured(&mut values, &plant.measured());
+        values[ELASTIC_JOINT] = elastic;
+        values[X1_D0] = 0.2;
+        values[Z1_D0] = -0.1;
+        values[THETA12_D0] = 0.3;
+        values[ZOH_COMPENSATION] = zoh;
+        values[MEASURED] = plant.measured();
         let mut log = Recorder::default();
         let mut fmu = initialized(&mut values, &mut log).unwrap();
         let mut cfg = ControllerConfig::nominal(elastic);
@@ -106,9 +104,9 @@ fn closed_loop_through_the_adaptor_matches_the_plain_controller() {
             .unwrap();
         for k in 0..6000 {
             let t = k as f64 * h;
-            set_measured(&mut values, &plant.measured());
+            values[MEASURED] = plant.measured();
             fmu.update_outputs(&mut values).unwrap();
-            let u = controls(&values);
+            let u = values[COMMANDS];
             let meas = twin_plant.measured();
             let out = twin.outputs(t, &meas, &[0.0; 3]).unwrap();
             assert_eq!(u, out.u, "step {k}");
@@ -136,25 +134,25 @@ fn closed_loop_through_the_adaptor_matches_the_plain_controller() {
 fn declared_dependencies_are_the_real_ones() {
     for steps in [0, 3] {
         let mut values = start_values();
-        set_bool(&mut values, "elastic_joint", true);
-        set_int(&mut values, "trajectory", 3);
-        set_real(&mut values, "x1_ref", 0.5);
+        values[ELASTIC_JOINT] = true;
+        values[TRAJECTORY] = 3;
+        values[X1_REF] = 0.5;
         let mut fmu = initialized(&mut values, &mut Recorder::default()).unwrap();
         for k in 0..steps {
             fmu.do_step(&mut values, k as f64 * 1e-3, 1e-3, &mut Recorder::default())
                 .unwrap();
         }
         fmu.update_outputs(&mut values).unwrap();
-        let before = controls(&values);
-        let desired = get_real(&values, "x1_d");
-        set_real(&mut values, "theta1", 0.1);
-        set_real(&mut values, "x1_ref", 1.0);
+        let before = values[COMMANDS];
+        let desired = values[X1_D];
+        values[THETA1] = 0.1;
+        values[X1_REF] = 1.0;
         fmu.update_outputs(&mut values).unwrap();
-        let after = controls(&values);
+        let after = values[COMMANDS];
         assert_eq!(after[0], before[0], "u_t has no direct feedthrough");
         assert_ne!(after[1], before[1], "u_r depends on the inputs");
         assert_ne!(after[2], before[2], "Case-E τ depends on the inputs");
-        assert_eq!(get_real(&values, "x1_d"), desired, "x1_d is a TG state");
+        assert_eq!(values[X1_D], desired, "x1_d is a TG state");
     }
 }
 
@@ -162,7 +160,7 @@ fn declared_dependencies_are_the_real_ones() {
 fn non_finite_inputs_are_errors_naming_the_input() {
     let mut values = start_values();
     let mut fmu = initialized(&mut values, &mut Recorder::default()).unwrap();
-    set_real(&mut values, "theta12_dot", f64::NAN);
+    values[THETA12_DOT] = f64::NAN;
     let err = fmu.update_outputs(&mut values).unwrap_err().0;
     assert!(err.contains("theta12_dot"), "{err}");
     let err = fmu
@@ -177,13 +175,13 @@ fn non_finite_inputs_are_errors_naming_the_input() {
 #[test]
 fn singularity_warning_is_logged_once() {
     let mut values = start_values();
-    set_real(&mut values, "g", 0.0);
+    values[G] = 0.0;
     let mut log = Recorder::default();
     let mut fmu = initialized(&mut values, &mut log).unwrap();
-    assert!(get_bool(&values, "thrust_floor_active"));
+    assert!(values[THRUST_FLOOR_ACTIVE]);
     for k in 0..100 {
         fmu.update_outputs(&mut values).unwrap();
-        assert!(controls(&values).iter().all(|u| u.is_finite()));
+        assert!(values[COMMANDS].iter().all(|u| u.is_finite()));
         fmu.do_step(&mut values, k as f64 * 1e-3, 1e-3, &mut log)
             .unwrap();
     }
@@ -199,12 +197,12 @@ fn singularity_warning_is_logged_once() {
 #[test]
 fn case_e_grasp_with_unknown_mass_is_warned_about() {
     let mut values = start_values();
-    set_bool(&mut values, "elastic_joint", true);
-    set_int(&mut values, "trajectory", 1);
+    values[ELASTIC_JOINT] = true;
+    values[TRAJECTORY] = 1;
     let mut log = Recorder::default();
     initialized(&mut values, &mut log).unwrap();
     assert_eq!(log.warnings(), 1);
-    set_bool(&mut values, "known_object_mass", true);
+    values[KNOWN_OBJECT_MASS] = true;
     let mut log = Recorder::default();
     initialized(&mut values, &mut log).unwrap();
     assert_eq!(log.warnings(), 0);
@@ -215,8 +213,8 @@ fn case_e_grasp_with_unknown_mass_is_warned_about() {
 #[test]
 fn serialized_state_continues_identically() {
     let mut values = start_values();
-    set_int(&mut values, "trajectory", 1);
-    set_bool(&mut values, "known_object_mass", true);
+    values[TRAJECTORY] = 1;
+    values[KNOWN_OBJECT_MASS] = true;
     let mut log = Recorder::default();
     let mut fmu = initialized(&mut values, &mut log).unwrap();
     let h = 1e-3;
@@ -224,12 +222,9 @@ fn serialized_state_continues_identically() {
         let mut trace = Vec::new();
         for k in from..to {
             let t = k as f64 * h;
-            set_measured(
-                values,
-                &[0.01 * t, 0.0, 0.0, 0.1, 0.1, 0.01, 0.0, 0.0, 0.0, 0.0],
-            );
+            values[MEASURED] = [0.01 * t, 0.0, 0.0, 0.1, 0.1, 0.01, 0.0, 0.0, 0.0, 0.0];
             fmu.update_outputs(values).unwrap();
-            trace.push(controls(values));
+            trace.push(values[COMMANDS]);
             fmu.do_step(values, t, h, &mut Recorder::default()).unwrap();
         }
         trace

@@ -6,7 +6,7 @@ use aerial_arm::params::Params;
 use fmi_export::FmuModel;
 use fmu_hover_controller::HoverFmu;
 use fmu_hover_controller::variables::STATE;
-use model_description::{Causality, Start, VarType, Variable};
+use model_description::{Start, Variable};
 
 fn var(name: &str) -> &'static Variable {
     HoverFmu::description()
@@ -26,72 +26,16 @@ fn declaration_is_valid_fmi() {
 
 #[test]
 fn the_controller_contract_is_declared() {
-    let units = [
-        "m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
-    ];
-    for (name, unit) in STATE.iter().zip(units) {
-        let v = var(name);
+    fmu_test_kit::controller_contract::is_declared(HoverFmu::description());
+    for name in ["u_t", "u_r", "tau"] {
         assert_eq!(
-            (v.ty, v.causality, v.unit),
-            (VarType::Real, Causality::Input, Some(unit))
+            var(name).depends_on,
+            &STATE,
+            "{name} feeds the state through"
         );
-    }
-    for (name, unit) in [("u_t", "N"), ("u_r", "N.m"), ("tau", "N.m")] {
-        let v = var(name);
-        assert_eq!(
-            (v.ty, v.causality, v.unit),
-            (VarType::Real, Causality::Output, Some(unit))
-        );
-        assert_eq!(v.depends_on, &STATE, "{name} feeds the state through");
-    }
-    for (name, unit) in [
-        ("x1_d", "m"),
-        ("z1_d", "m"),
-        ("theta12_d", "rad"),
-        ("x1_ref", "m"),
-    ] {
-        assert_eq!(var(name).unit, Some(unit));
     }
     for name in ["x1_d", "z1_d", "theta12_d"] {
         assert!(var(name).depends_on.is_empty());
-    }
-    let model = [
-        ("g", "m/s2"),
-        ("m1", "kg"),
-        ("mm", "kg"),
-        ("m2", "kg"),
-        ("J1", "kg.m2"),
-        ("J2", "kg.m2"),
-        ("Jm", "kg.m2"),
-        ("d2x", "m"),
-        ("d2z", "m"),
-        ("dex", "m"),
-        ("dez", "m"),
-        ("dGx", "m"),
-        ("dGz", "m"),
-        ("ke", "N.m/rad"),
-    ];
-    for (name, unit) in model {
-        let v = var(name);
-        assert_eq!(
-            (v.ty, v.causality, v.unit),
-            (VarType::Real, Causality::Parameter, Some(unit))
-        );
-    }
-    for (name, ty) in [
-        ("elastic_joint", VarType::Boolean),
-        ("known_object_mass", VarType::Boolean),
-        ("trajectory", VarType::Integer),
-        ("t_g", VarType::Real),
-        ("m_o", VarType::Real),
-        ("osc_period", VarType::Real),
-        ("osc_amplitude", VarType::Real),
-    ] {
-        assert_eq!(
-            (var(name).ty, var(name).causality),
-            (ty, Causality::Parameter),
-            "{name}"
-        );
     }
     for (i, name) in STATE_WEIGHT_NAMES.iter().enumerate() {
         assert_eq!(var(name).start, Start::Real(DEFAULT_WEIGHTS.state[i]));

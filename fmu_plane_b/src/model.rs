@@ -9,7 +9,7 @@ use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{DESCRIPTION, vr};
+use crate::variables::*;
 
 /// The controller FMU. `None` until `fmi2ExitInitializationMode` (and after a reset).
 #[derive(Serialize, Deserialize)]
@@ -17,34 +17,26 @@ pub struct PlaneBFmu {
     controller: Option<PlaneBController>,
 }
 
-fn real(values: &Values, vr: u32) -> f64 {
-    values.reals[vr as usize]
-}
-
 pub fn config_from(values: &Values) -> PlaneBConfig {
     PlaneBConfig {
         // The law does not depend on the joint case (the joint is held in its model).
-        model: Params::from_named(false, |name| values.real_named(&DESCRIPTION, name)),
+        model: Params::from_array(false, values[MODEL]),
         out_of_plane: OutOfPlane {
-            j1x: real(values, vr::J1X),
-            j1z: real(values, vr::J1Z),
-            j2_axial: real(values, vr::J2A),
+            j1x: values[J1X],
+            j1z: values[J1Z],
+            j2_axial: values[J2A],
         },
-        pole_y: real(values, vr::POLE_Y),
-        pole_yaw: real(values, vr::POLE_YAW),
-        y_ref: real(values, vr::Y1_REF),
-        yaw_ref: real(values, vr::YAW_REF),
+        pole_y: values[POLE_Y],
+        pole_yaw: values[POLE_YAW],
+        y_ref: values[Y1_REF],
+        yaw_ref: values[YAW_REF],
     }
 }
 
 fn measurement(values: &Values) -> Result<PlaneBMeasurement, ModelError> {
-    let x: [f64; 9] = std::array::from_fn(|i| values.reals[vr::Y1 as usize + i]);
+    let x = values[MEASURED];
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-        let name = DESCRIPTION
-            .variables
-            .iter()
-            .find(|v| v.vr == vr::Y1 + i as u32 && v.ty == model_description::VarType::Real)
-            .map_or("?", |v| v.name);
+        let name = MEASUREMENT_NAMES[i];
         return Err(ModelError(format!("input {name} = {} is not finite", x[i])));
     }
     let [y, y_dot, roll, yaw, roll_dot, yaw_dot, theta1, theta12, u_t] = x;
@@ -63,8 +55,8 @@ fn measurement(values: &Values) -> Result<PlaneBMeasurement, ModelError> {
 
 fn publish(c: &PlaneBController, values: &mut Values) -> Result<(), ModelError> {
     let [u_roll, u_yaw] = c.outputs(&measurement(values)?);
-    values.reals[vr::U_ROLL as usize] = u_roll;
-    values.reals[vr::U_YAW as usize] = u_yaw;
+    values[U_ROLL] = u_roll;
+    values[U_YAW] = u_yaw;
     Ok(())
 }
 

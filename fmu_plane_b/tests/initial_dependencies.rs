@@ -2,31 +2,23 @@
 //! computed from, observed by perturbing each known alone (`fmi_export::initial_dependencies`)
 //! from a base at rest and one off hover (every input non-zero, the arm swung).
 
-use fmi_export::initial_dependencies::{base, check, observe, set};
+use fmi_export::initial_dependencies::{base, check, observe};
 use fmu_plane_b::PlaneBFmu;
-use model_description::Start;
+use fmu_plane_b::variables::*;
 
 fn bases() -> Vec<fmi_export::Values> {
     vec![
-        base::<PlaneBFmu>(|md, v| set(md, v, "u_t", Start::Real(14.715))),
-        base::<PlaneBFmu>(|md, v| {
-            for (name, x) in [
-                ("y1", 0.3),
-                ("y1_dot", -0.2),
-                ("roll", 0.1),
-                ("yaw", 0.4),
-                ("roll_dot", 0.5),
-                ("yaw_dot", -0.3),
-                ("theta1", 0.2),
-                ("theta12", 0.7),
-                ("u_t", 16.0),
-                ("d2x", 0.05),
-                ("dex", 0.03),
-                ("J2a", 1e-4),
-                ("y1_ref", 0.1),
-                ("yaw_ref", 0.2),
+        base::<PlaneBFmu>(|_, v| v[U_T] = 14.715),
+        base::<PlaneBFmu>(|_, v| {
+            v[MEASURED] = [0.3, -0.2, 0.1, 0.4, 0.5, -0.3, 0.2, 0.7, 16.0];
+            for (handle, x) in [
+                (D2X, 0.05),
+                (DEX, 0.03),
+                (J2A, 1e-4),
+                (Y1_REF, 0.1),
+                (YAW_REF, 0.2),
             ] {
-                set(md, v, name, Start::Real(x));
+                v[handle] = x;
             }
         }),
     ]

@@ -50,6 +50,12 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Whether a controller compensates the hold unless told otherwise: on, because with
+/// continuous measurements (the plant's default sensors) it is what makes a sampled loop
+/// follow the designed error dynamics; the report's studies, with sensors sampled at 30 Hz
+/// and 500 Hz, switch it off (`docs/reproduction.md`, "Tuning kept").
+pub const COMPENSATION_BY_DEFAULT: bool = true;
+
 /// A communication point the controller stepped from: what it computed there and the step
 /// it took.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
