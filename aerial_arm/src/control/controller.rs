@@ -21,7 +21,8 @@ use super::hod::{Extension, output_derivatives, split_state};
 use super::reference::{initial_tg_state, reference};
 use super::tg::{self, TgState, fourth_derivative};
 use super::zoh::{
-    Extrapolation, History, Point, advance_double_integrator, direct_mean, integrator_mean,
+    COMPENSATION_BY_DEFAULT, Extrapolation, History, Point, advance_double_integrator, direct_mean,
+    integrator_mean,
 };
 use crate::params::Params;
 
@@ -123,7 +124,7 @@ impl Controller {
                 ext: Extension::default(),
                 tg: [[0.0; 4]; 3],
             },
-            zoh_compensation: true,
+            zoh_compensation: COMPENSATION_BY_DEFAULT,
             history: History::default(),
             warned: false,
             pending_warning: None,
