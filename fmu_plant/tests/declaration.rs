@@ -1,11 +1,9 @@
 //! The variable table is the interface.md contract and a valid FMI 2.0 declaration.
 
-mod common;
-
-use common::STATE;
+use aerial_arm::control::MEASUREMENT_NAMES as STATE;
 use fmi_export::FmuModel;
 use fmu_plant::PlantFmu;
-use fmu_plant::variables::vr;
+use fmu_plant::variables::*;
 use model_description::{Causality, VarType};
 
 fn check(name: &str, ty: VarType, causality: Causality, unit: Option<&str>) {
@@ -18,12 +16,8 @@ fn check(name: &str, ty: VarType, causality: Causality, unit: Option<&str>) {
 
 #[test]
 fn declaration_is_valid_fmi() {
-    let md = PlantFmu::description();
-    if let Err(errors) = md.validate() {
-        panic!("{errors:#?}");
-    }
-    assert_eq!(md.info.model_identifier, "AerialArmPlant");
-    assert_eq!(md.info.default_step_size, 1e-3);
+    fmu_test_kit::declaration::is_valid_fmi::<PlantFmu>("AerialArmPlant");
+    assert_eq!(PlantFmu::description().info.default_step_size, 1e-3);
 }
 
 #[test]
@@ -112,48 +106,17 @@ fn applied_inputs_depend_directly_on_their_input_and_nothing_else_does() {
 }
 
 #[test]
-fn value_references_are_dense_and_blocks_are_in_state_order() {
-    let md = PlantFmu::description();
-    for ty in [VarType::Real, VarType::Integer, VarType::Boolean] {
-        let mut vrs: Vec<u32> = md
-            .variables
-            .iter()
-            .filter(|v| v.ty == ty)
-            .map(|v| v.vr)
-            .collect();
-        vrs.sort_unstable();
-        let dense: Vec<u32> = (0..vrs.len() as u32).collect();
-        assert_eq!(vrs, dense, "{ty:?}");
-    }
-    let name_of = |vr: u32| md.variable(VarType::Real, vr).unwrap().name;
-    for (i, name) in STATE.iter().enumerate() {
-        let i = i as u32;
-        assert_eq!(name_of(vr::X1 + i), *name);
-        assert_eq!(name_of(vr::X1_MEAS + i), format!("{name}_meas"));
-        assert_eq!(name_of(vr::X1_0 + i), format!("{name}_0"));
-    }
-    for (i, name) in ["u_t", "u_r", "tau"].iter().enumerate() {
-        assert_eq!(name_of(vr::U_T + i as u32), *name);
-        assert_eq!(
-            name_of(vr::U_T_APPLIED + i as u32),
-            format!("{name}_applied")
-        );
-    }
-}
-
-#[test]
 fn defaults_are_table_one_and_two() {
-    let values = common::start_values();
-    let get = |name| common::get_real(&values, name);
-    assert!((get("Jm") - 0.4100625).abs() < 1e-12);
-    assert!((get("J2") - 0.004).abs() < 1e-15);
+    let values = fmu_test_kit::start_values::<PlantFmu>();
+    assert!((values[JM] - 0.4100625).abs() < 1e-12);
+    assert!((values[J2] - 0.004).abs() < 1e-15);
     assert_eq!(
-        (get("u_t_max"), get("u_r_max"), get("tau_max")),
+        (values[U_T_MAX], values[U_R_MAX], values[TAU_MAX]),
         (128.0, 3.0, 5.0)
     );
-    assert_eq!((get("t_g"), get("m_o"), get("T_i")), (2.67, 0.5, 0.01));
-    assert_eq!((get("rate_pos"), get("rate_att")), (30.0, 500.0));
-    assert_eq!((get("noise_pos"), get("noise_joint_dot")), (0.01, 0.002));
-    assert!(common::get_bool(&values, "limits_enabled"));
-    assert!(!common::get_bool(&values, "elastic_joint"));
+    assert_eq!(values[PLANAR.grasp], [2.67, 0.5, 0.01]);
+    assert_eq!(values[PLANAR.rates], [30.0, 500.0]);
+    assert_eq!((values[NOISE_POS], values[NOISE_JOINT_DOT]), (0.01, 0.002));
+    assert!(values[LIMITS_ENABLED]);
+    assert!(!values[ELASTIC_JOINT]);
 }

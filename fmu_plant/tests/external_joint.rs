@@ -1,11 +1,10 @@
 //! The external-joint mode through the adaptor: tau_joint drives the link and is reacted on
 //! the PVTOL, tau is unused, Case-E is refused by name.
 
-mod common;
-
-use common::{Recorder, get_real, set_bool, set_real, start_values};
 use fmi_export::{FmuModel, Values};
 use fmu_plant::PlantFmu;
+use fmu_plant::variables::*;
+use fmu_test_kit::{Recorder, start_values};
 
 fn run(values: &mut Values, steps: usize) -> Result<(), String> {
     let mut fmu = PlantFmu::new();
@@ -19,20 +18,20 @@ fn run(values: &mut Values, steps: usize) -> Result<(), String> {
 }
 
 fn free_external() -> Values {
-    let mut values = start_values();
-    set_bool(&mut values, "external_joint", true);
-    set_real(&mut values, "g", 0.0);
+    let mut values = start_values::<PlantFmu>();
+    values[EXTERNAL_JOINT] = true;
+    values[G] = 0.0;
     values
 }
 
 #[test]
 fn case_e_and_a_negative_stiffness_are_refused_by_name() {
     let mut values = free_external();
-    set_bool(&mut values, "elastic_joint", true);
+    values[ELASTIC_JOINT] = true;
     let err = run(&mut values, 0).unwrap_err();
     assert!(err.starts_with("elastic_joint"), "{err}");
     let mut values = free_external();
-    set_real(&mut values, "joint_stiffness", -1.0);
+    values[JOINT_STIFFNESS] = -1.0;
     let err = run(&mut values, 1).unwrap_err();
     assert!(err.starts_with("joint_stiffness"), "{err}");
 }
@@ -40,9 +39,9 @@ fn case_e_and_a_negative_stiffness_are_refused_by_name() {
 #[test]
 fn tau_joint_turns_link_and_pvtol_apart_and_tau_is_unused() {
     let mut values = free_external();
-    set_real(&mut values, "tau_joint", 0.01);
+    values[TAU_JOINT] = 0.01;
     run(&mut values, 100).unwrap();
-    let (link, body) = (get_real(&values, "theta12"), get_real(&values, "theta1"));
+    let (link, body) = (values[THETA12], values[THETA1]);
     assert!(link > 0.0 && body < 0.0, "{link} {body}");
     // With τ constant and g = 0 the system's angular momentum about its CoM grows by τ t
     // on the link and −τ t on the PVTOL: θ̈1 = −τ / J1 exactly, so θ1(0.1 s) = −τ t² / 2J1.
@@ -50,21 +49,21 @@ fn tau_joint_turns_link_and_pvtol_apart_and_tau_is_unused() {
     assert!((body - expected).abs() < 1e-12, "{body} vs {expected}");
 
     let mut with_tau = free_external();
-    set_real(&mut with_tau, "tau_joint", 0.01);
-    set_real(&mut with_tau, "tau", 3.0);
+    with_tau[TAU_JOINT] = 0.01;
+    with_tau[TAU] = 3.0;
     run(&mut with_tau, 100).unwrap();
-    assert_eq!(get_real(&with_tau, "theta12"), link);
+    assert_eq!(with_tau[THETA12], link);
 }
 
 #[test]
 fn the_default_is_the_built_in_joint() {
     // tau_joint is ignored unless external_joint is on.
-    let mut a = start_values();
-    set_real(&mut a, "g", 0.0);
-    set_real(&mut a, "tau", 0.01);
+    let mut a = start_values::<PlantFmu>();
+    a[G] = 0.0;
+    a[TAU] = 0.01;
     let mut b = a.clone();
-    set_real(&mut b, "tau_joint", 5.0);
+    b[TAU_JOINT] = 5.0;
     run(&mut a, 50).unwrap();
     run(&mut b, 50).unwrap();
-    assert_eq!(get_real(&a, "theta12"), get_real(&b, "theta12"));
+    assert_eq!(a[THETA12], b[THETA12]);
 }

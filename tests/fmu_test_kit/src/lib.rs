@@ -8,6 +8,7 @@ pub mod controller_contract;
 pub mod controller_initial;
 pub mod declaration;
 pub mod exports;
+pub mod initial_dependencies;
 mod recorder;
 
 pub use recorder::Recorder;
