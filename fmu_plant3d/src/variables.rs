@@ -266,27 +266,61 @@ variables! {
 }
 
 /// [u_t, u_r, τ, u_roll, u_yaw] (`apply_limits`' order), then the same through the limits.
-pub const INPUTS: Reals<5> = Reals::span(U_T, U_YAW);
-pub const APPLIED: Reals<5> = Reals::span(U_T_APPLIED, U_YAW_APPLIED);
+pub const INPUTS: Reals<5> =
+    Reals::span(U_T, U_YAW).named(&VARIABLES, ["u_t", "u_r", "tau", "u_roll", "u_yaw"]);
+pub const APPLIED: Reals<5> = Reals::span(U_T_APPLIED, U_YAW_APPLIED).named(
+    &VARIABLES,
+    [
+        "u_t_applied",
+        "u_r_applied",
+        "tau_applied",
+        "u_roll_applied",
+        "u_yaw_applied",
+    ],
+);
 /// Plane-A's true and measured state, under the planar plant's names and in its order.
 pub const PLANE_A: Reals<10> = Reals::span(X1, THETA1M_DOT).named(&VARIABLES, planar::STATE_NAMES);
 pub const PLANE_A_MEASURED: Reals<10> =
-    Reals::span(X1_MEAS, THETA1M_DOT_MEAS).named(&VARIABLES, planar::MEASURED_NAMES);
+    Reals::span(X1_MEAS, THETA1M_DOT_MEAS).named(&VARIABLES, planar::MEASURED_OUTPUT_NAMES);
 /// The out-of-plane coordinates, true and measured, in `Plant3::plane_b`'s order.
 pub const PLANE_B: Reals<6> = Reals::span(Y1, YAW_DOT).named(
     &VARIABLES,
     ["y1", "y1_dot", "roll", "yaw", "roll_dot", "yaw_dot"],
 );
-pub const PLANE_B_MEASURED: Reals<6> = Reals::span(Y1_MEAS, YAW_DOT_MEAS);
+pub const PLANE_B_MEASURED: Reals<6> = Reals::span(Y1_MEAS, YAW_DOT_MEAS).named(
+    &VARIABLES,
+    [
+        "y1_meas",
+        "y1_dot_meas",
+        "roll_meas",
+        "yaw_meas",
+        "roll_dot_meas",
+        "yaw_dot_meas",
+    ],
+);
 /// The attitude quaternion [w, x, y, z] and the body rates.
-pub const ATTITUDE: Reals<4> = Reals::span(Q_W, Q_Z);
-pub const BODY_RATES: Reals<3> = Reals::span(OMEGA_X, OMEGA_Z);
+pub const ATTITUDE: Reals<4> =
+    Reals::span(Q_W, Q_Z).named(&VARIABLES, ["q_w", "q_x", "q_y", "q_z"]);
+pub const BODY_RATES: Reals<3> =
+    Reals::span(OMEGA_X, OMEGA_Z).named(&VARIABLES, ["omega_x", "omega_y", "omega_z"]);
 /// Joint and rotor angles and rates: alpha, alpha_dot, beta, beta_dot.
-pub const JOINT: Reals<4> = Reals::span(ALPHA, BETA_DOT);
+pub const JOINT: Reals<4> =
+    Reals::span(ALPHA, BETA_DOT).named(&VARIABLES, ["alpha", "alpha_dot", "beta", "beta_dot"]);
 /// The end effector's position [x, y, z], then its velocity.
-pub const END_EFFECTOR: Reals<6> = Reals::span(XE, ZE_DOT);
+pub const END_EFFECTOR: Reals<6> =
+    Reals::span(XE, ZE_DOT).named(&VARIABLES, ["xe", "ye", "ze", "xe_dot", "ye_dot", "ze_dot"]);
 /// The out-of-plane initial state, in `OutOfPlaneInitial` field order.
-pub const INITIAL_B: Reals<6> = Reals::span(Y1_0, YAW_DOT_0);
+pub const INITIAL_B: Reals<6> = Reals::span(Y1_0, YAW_DOT_0).named(
+    &VARIABLES,
+    [
+        "y1_0",
+        "roll_0",
+        "yaw_0",
+        "y1_dot_0",
+        "roll_dot_0",
+        "yaw_dot_0",
+    ],
+);
 
 /// The planar plant's configuration in this table (read as AerialArmPlant reads its own).
 pub const PLANAR: Planar = Planar {

@@ -5,96 +5,50 @@
 //! in every coordinate (roll and yaw included, where the Plane-A pitch is recomputed from the
 //! attitude).
 
-use fmi_export::initial_dependencies::{base, check, observe, set};
+use fmi_export::Values;
+use fmi_export::initial_dependencies::base;
 use fmu_plant3d::Plant3Fmu;
-use model_description::{ModelDescription, Start};
+use fmu_plant3d::variables::*;
+use fmu_test_kit::initial_dependencies::are_observed;
 
-fn reals(md: &ModelDescription, v: &mut fmi_export::Values, pairs: &[(&str, f64)]) {
-    for &(name, x) in pairs {
-        set(md, v, name, Start::Real(x));
-    }
+/// Plane-A's initial state (x1_0 … theta1m_dot_0) and the out-of-plane one (y1_0, roll_0,
+/// yaw_0, then their rates), every coordinate distinct and off the origin.
+const OFF_ORIGIN_A: [f64; 10] = [1.0, -2.0, 0.1, 0.3, 0.35, 0.5, -0.2, 0.05, 0.7, 0.8];
+const OFF_ORIGIN_B: [f64; 6] = [0.4, 0.2, -0.3, 0.1, 0.3, -0.4];
+
+fn off_origin(v: &mut Values) {
+    v[PLANAR.initial] = OFF_ORIGIN_A;
+    v[INITIAL_B] = OFF_ORIGIN_B;
 }
 
-fn flags(md: &ModelDescription, v: &mut fmi_export::Values, pairs: &[(&str, bool)]) {
-    for &(name, b) in pairs {
-        set(md, v, name, Start::Boolean(b));
-    }
+fn all_on(v: &mut Values) {
+    off_origin(v);
+    v[INPUTS] = [200.0, -4.0, 6.0, 4.0, -2.0];
+    v[NOISE_ENABLED] = true;
+    v[SAMPLING_ENABLED] = true;
+    v[GRASP_ENABLED] = true;
 }
 
-const OFF_ORIGIN: [(&str, f64); 16] = [
-    ("x1_0", 1.0),
-    ("z1_0", -2.0),
-    ("theta1_0", 0.1),
-    ("theta12_0", 0.3),
-    ("theta1m_0", 0.35),
-    ("x1_dot_0", 0.5),
-    ("z1_dot_0", -0.2),
-    ("theta1_dot_0", 0.05),
-    ("theta12_dot_0", 0.7),
-    ("theta1m_dot_0", 0.8),
-    ("y1_0", 0.4),
-    ("roll_0", 0.2),
-    ("yaw_0", -0.3),
-    ("y1_dot_0", 0.1),
-    ("roll_dot_0", 0.3),
-    ("yaw_dot_0", -0.4),
-];
-
-fn bases() -> Vec<fmi_export::Values> {
-    let all_on = |md: &ModelDescription, v: &mut fmi_export::Values| {
-        reals(md, v, &OFF_ORIGIN);
-        reals(
-            md,
-            v,
-            &[
-                ("u_t", 200.0),
-                ("u_r", -4.0),
-                ("tau", 6.0),
-                ("u_roll", 4.0),
-                ("u_yaw", -2.0),
-            ],
-        );
-        flags(
-            md,
-            v,
-            &[
-                ("noise_enabled", true),
-                ("sampling_enabled", true),
-                ("grasp_enabled", true),
-            ],
-        );
-    };
+fn bases() -> Vec<Values> {
     vec![
         base::<Plant3Fmu>(|_, _| {}),
-        base::<Plant3Fmu>(|md, v| {
-            all_on(md, v);
-            flags(md, v, &[("elastic_joint", true)]);
+        base::<Plant3Fmu>(|_, v| {
+            all_on(v);
+            v[ELASTIC_JOINT] = true;
         }),
-        base::<Plant3Fmu>(all_on),
-        base::<Plant3Fmu>(|md, v| {
-            reals(md, v, &OFF_ORIGIN);
-            flags(md, v, &[("elastic_joint", true), ("limits_enabled", false)]);
-            reals(md, v, &[("u_t", 1.0), ("u_roll", 0.5), ("u_yaw", 0.2)]);
+        base::<Plant3Fmu>(|_, v| all_on(v)),
+        base::<Plant3Fmu>(|_, v| {
+            off_origin(v);
+            v[ELASTIC_JOINT] = true;
+            v[LIMITS_ENABLED] = false;
+            v[U_T] = 1.0;
+            v[U_ROLL] = 0.5;
+            v[U_YAW] = 0.2;
         }),
     ]
 }
 
 #[test]
 fn declared_initial_dependencies_are_the_observed_ones() {
-    if std::env::var("PRINT_OBSERVED").is_ok() {
-        let mut seen = std::collections::BTreeMap::new();
-        for b in bases() {
-            for (u, ks) in observe::<Plant3Fmu>(&b) {
-                seen.entry(u)
-                    .or_insert_with(std::collections::BTreeSet::new)
-                    .extend(ks);
-            }
-        }
-        for (u, ks) in seen {
-            println!("{u}: {ks:?}");
-        }
-    }
-    if let Err(problems) = check::<Plant3Fmu>(&bases()) {
-        panic!("{}", problems.join("\n"));
-    }
+    are_observed::<Plant3Fmu>(&bases());
 }
