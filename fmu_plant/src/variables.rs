@@ -137,14 +137,16 @@ variables! {
 }
 
 /// The commands, then the same through the actuator limits (`Limits::apply`'s order).
-pub const INPUTS: Reals<3> = Reals::span(U_T, TAU);
-pub const APPLIED: Reals<3> = Reals::span(U_T_APPLIED, TAU_APPLIED);
+pub const INPUTS: Reals<3> = Reals::span(U_T, TAU).named(&VARIABLES, ["u_t", "u_r", "tau"]);
+pub const APPLIED: Reals<3> = Reals::span(U_T_APPLIED, TAU_APPLIED)
+    .named(&VARIABLES, ["u_t_applied", "u_r_applied", "tau_applied"]);
 /// The true state, then the measured one (`Plant::truth`, `Plant::measured`).
 pub const STATE: Reals<10> = Reals::span(X1, THETA1M_DOT).named(&VARIABLES, planar::STATE_NAMES);
 pub const MEASURED: Reals<10> =
-    Reals::span(X1_MEAS, THETA1M_DOT_MEAS).named(&VARIABLES, planar::MEASURED_NAMES);
+    Reals::span(X1_MEAS, THETA1M_DOT_MEAS).named(&VARIABLES, planar::MEASURED_OUTPUT_NAMES);
 /// The end effector's position, then its velocity.
-pub const END_EFFECTOR: Reals<4> = Reals::span(XE, ZE_DOT);
+pub const END_EFFECTOR: Reals<4> =
+    Reals::span(XE, ZE_DOT).named(&VARIABLES, ["xe", "ze", "xe_dot", "ze_dot"]);
 
 /// The planar plant's configuration in this table.
 pub const PLANAR: Planar = Planar {

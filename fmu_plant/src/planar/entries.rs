@@ -18,19 +18,9 @@ const GRASP: Grasp = Grasp::table_one();
 /// Table II; the plants' noise entries that differ in their description take theirs here.
 pub const NOISE: NoiseLevels = NoiseLevels::table_two();
 
-/// The true state's names, in the order of the state outputs (and of `Plant::truth`).
-pub const STATE_NAMES: [&str; 10] = [
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
+/// The state outputs carry the names of the controller's measured-state inputs, the
+/// measured outputs those names with `_meas`: both in `aerial_arm::control`'s order.
+pub use aerial_arm::control::{MEASURED_OUTPUT_NAMES, MEASUREMENT_NAMES as STATE_NAMES};
 
 pub const TAU: Variable = input(
     "tau",
@@ -88,20 +78,6 @@ pub const THETA1M_DOT_MEAS: Variable = output(
     "rad/s",
     "Measured theta1m_dot (sampled at rate_att, noisy); equals theta12_dot_meas in Case-R",
 );
-/// The measured state's names, in the order of `Plant::measured`.
-pub const MEASURED_NAMES: [&str; 10] = [
-    X1_MEAS.name,
-    Z1_MEAS.name,
-    THETA1_MEAS.name,
-    THETA12_MEAS.name,
-    THETA1M_MEAS.name,
-    X1_DOT_MEAS.name,
-    Z1_DOT_MEAS.name,
-    THETA1_DOT_MEAS.name,
-    THETA12_DOT_MEAS.name,
-    THETA1M_DOT_MEAS.name,
-];
-
 pub const U_T_APPLIED: Variable =
     output("u_t_applied", "N", "Thrust after the actuator limits").depends_on(&["u_t"]);
 pub const TAU_APPLIED: Variable = output(
