@@ -1,9 +1,9 @@
 //! The variable table is the interface.md contract and a valid FMI 2.0 declaration.
 
-use aerial_arm::control::MEASUREMENT_NAMES as STATE;
 use fmi_export::FmuModel;
 use fmu_plant::PlantFmu;
 use fmu_plant::variables::*;
+use fmu_test_kit::controller_contract::{REAL_PARAMETERS, STATE_INPUTS};
 use model_description::{Causality, VarType};
 
 fn check(name: &str, ty: VarType, causality: Causality, unit: Option<&str>) {
@@ -28,10 +28,8 @@ fn every_interface_name_is_declared_with_its_unit() {
         check(name, Real, Input, Some(unit));
         check(&format!("{name}_applied"), Real, Output, Some(unit));
     }
-    let units = [
-        "m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
-    ];
-    for (name, unit) in STATE.iter().zip(units) {
+    // The state the controllers' inputs are wired from, with the contract's units.
+    for (name, unit) in STATE_INPUTS {
         check(name, Real, Output, Some(unit));
         check(&format!("{name}_meas"), Real, Output, Some(unit));
         check(&format!("{name}_0"), Real, Parameter, Some(unit));
@@ -45,21 +43,12 @@ fn every_interface_name_is_declared_with_its_unit() {
         check(name, Real, Output, Some(unit));
     }
     check("grasped", Boolean, Output, None);
+    // The model (`g` … `ke`) as the controller contract has it, then the plant's own.
+    let (model, _) = REAL_PARAMETERS.split_at(14);
+    for &(name, unit) in model {
+        check(name, Real, Parameter, Some(unit));
+    }
     let parameters = [
-        ("g", "m/s2"),
-        ("m1", "kg"),
-        ("mm", "kg"),
-        ("m2", "kg"),
-        ("J1", "kg.m2"),
-        ("J2", "kg.m2"),
-        ("Jm", "kg.m2"),
-        ("d2x", "m"),
-        ("d2z", "m"),
-        ("dex", "m"),
-        ("dez", "m"),
-        ("dGx", "m"),
-        ("dGz", "m"),
-        ("ke", "N.m/rad"),
         ("u_t_min", "N"),
         ("u_t_max", "N"),
         ("u_r_max", "N.m"),
