@@ -1,23 +1,16 @@
-//! The shared library a host loads exports the FMI 2.0 functions and nothing else, and its
-//! GUID is the one in the generated modelDescription.xml (`fmi_host::conformance`).
+//! What every FMU's shared library must satisfy (`fmu_test_kit`): the FMI 2.0 functions
+//! and nothing else exported, and the GUID of the generated modelDescription.xml accepted.
 
-use fmi_export::FmuModel;
-use fmi_host::conformance::{
-    assert_accepts_the_guid_of_its_description_only, assert_exports_exactly_the_fmi_functions,
-};
 use fmu_hover_controller::HoverFmu;
+
+const LIBRARY: &str = "fmu_hover_controller_cdylib";
 
 #[test]
 fn the_library_exports_exactly_the_fmi_functions() {
-    assert_exports_exactly_the_fmi_functions("fmu_hover_controller_cdylib");
+    fmu_test_kit::exports::only_the_fmi_functions(LIBRARY);
 }
 
 #[test]
-fn the_library_accepts_the_guid_of_its_model_description_and_no_other() {
-    let d = HoverFmu::description();
-    assert_accepts_the_guid_of_its_description_only(
-        "fmu_hover_controller_cdylib",
-        &d.to_xml(),
-        &d.guid(),
-    );
+fn the_library_runs_its_declaration() {
+    fmu_test_kit::conformance::runs_its_declaration::<HoverFmu>(LIBRARY);
 }
