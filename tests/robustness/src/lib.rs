@@ -1,12 +1,12 @@
-//! The robustness suite: everything an FMI host can do wrong, done to the real FMUs
-//! (AerialArmPlant, AerialArmController, AerialArmHoverController) through their C ABI, i.e. their shared
-//! libraries loaded with dlopen by `fmi_host`.
+//! The robustness suite: everything an FMI host can do wrong, done to every FMU of the
+//! project ([`TARGETS`]) through its C ABI, i.e. its shared library loaded with dlopen by
+//! `fmi_host`.
 //!
 //! The library holds the generic machinery and every list of cases; the test binaries in
-//! `tests/` run them, and `coverage_summary` counts them, so the summary printed by the
-//! test command and kept in `docs/robustness.md` is computed from the very lists that run.
+//! `tests/` run them and record each case as it runs ([`record`]), and `coverage_summary`
+//! prints the table of those records, so the summary is what ran, not what was listed.
 //!
-//! * [`targets`]: the two FMUs, each with a configuration and input signal for its runs;
+//! * [`targets`]: the FMUs, each with a configuration and input signal for its runs;
 //! * [`host`]: instances, runs, bit-exact snapshots, reading the state-machine state;
 //! * [`envelope`]: reading and re-sealing serialized FMU states (to reach every state and
 //!   to craft corrupt ones);
@@ -17,7 +17,8 @@
 //! * [`recovery`]: the "restore a saved state after fmi2Error" harness;
 //! * [`fuzz`]: the mutation fuzzer of serialized states;
 //! * [`closed_loop`]: plant and controller wired together (for valgrind);
-//! * [`summary`]: counts per category.
+//! * [`record`]: what each case that ran appends (category, FMU, outcome);
+//! * [`summary`]: the records as a table per category and FMU.
 
 pub mod calls;
 pub mod cases;
@@ -32,9 +33,10 @@ pub mod null_component;
 pub mod oracle;
 pub mod random;
 pub mod reach;
+pub mod record;
 pub mod recovery;
 pub mod summary;
 pub mod targets;
 pub mod watchdog;
 
-pub use targets::{CONTROLLER, HOVER, PLANT, TARGETS, Target};
+pub use targets::{BRIDGE, CONTROLLER, HOVER, PLANE_B, PLANT, PLANT_3D, QBMOVE, TARGETS, Target};

@@ -96,17 +96,25 @@ pub fn check(t: &Target, case: &Case, reference: &[Bits]) -> Result<(), String> 
     }
 }
 
-/// Runs every case of `cases`; panics listing all failures.
-pub fn check_all(t: &Target, cases: &[Case]) -> usize {
+/// What a run of an error case also shows: the restore after `fmi2Error` continued the
+/// run bit for bit.
+pub const RECOVERY: &str = "recovery: fmi2Error, restore, bit-identical run";
+
+/// Runs every case of `cases` (category `category`), recording each with its outcome (and
+/// each error case under [`RECOVERY`] too); panics listing all failures.
+pub fn check_all(category: &str, t: &Target, cases: &[Case]) {
     let reference = reference(t);
-    let failures: Vec<String> = cases
-        .iter()
-        .filter_map(|c| {
-            check(t, c, &reference)
-                .err()
-                .map(|e| format!("{}: {}: {e}", t.name, c.name))
-        })
-        .collect();
+    let mut failures = Vec::new();
+    for c in cases {
+        let result = check(t, c, &reference);
+        crate::record::ran(category, t, result.is_ok());
+        if matches!(c.expect, Expect::Error(_)) {
+            crate::record::ran(RECOVERY, t, result.is_ok());
+        }
+        if let Err(e) = result {
+            failures.push(format!("{}: {}: {e}", t.name, c.name));
+        }
+    }
     assert!(
         failures.is_empty(),
         "{} of {} cases failed:\n{}",
@@ -114,5 +122,4 @@ pub fn check_all(t: &Target, cases: &[Case]) -> usize {
         cases.len(),
         failures.join("\n")
     );
-    cases.len()
 }

@@ -1,5 +1,5 @@
-//! 16 instances of each FMU, each stepped in its own thread through the C ABI, both FMUs at
-//! once (32 threads on however many cores): every instance's every value after every step
+//! 16 instances of each FMU, each stepped in its own thread through the C ABI, every FMU
+//! at once (16 threads per FMU on however many cores): every instance's every value after every step
 //! is bit-identical to one instance run alone. Each thread also saves and restores its state
 //! mid-run, so the state functions run concurrently too.
 
@@ -7,7 +7,10 @@ use fmi_host::Status;
 use robustness::host::{run, stepping};
 use robustness::{TARGETS, Target};
 
-use robustness::summary::{CONCURRENT_STEPS as STEPS, CONCURRENT_THREADS as THREADS};
+/// Instances stepped in parallel per FMU.
+const THREADS: usize = 16;
+/// Steps of each of them.
+const STEPS: usize = 40;
 
 fn alone(t: &Target) -> Vec<Vec<u64>> {
     let mut i = stepping(t, "alone");
@@ -44,13 +47,23 @@ fn sixteen_instances_per_fmu_in_parallel_threads_match_one_alone() {
                 })
             })
             .collect();
+        let mut failures = Vec::new();
         for h in handles {
             let (k, n, trace) = h.join().unwrap();
-            assert!(
-                trace == references[k],
-                "{} thread {n} differs from the lone instance",
-                TARGETS[k].name
+            let same = trace == references[k];
+            robustness::record::ran(
+                "concurrency: instances in parallel threads",
+                TARGETS[k],
+                same,
             );
+            if !same {
+                failures.push(format!("{} thread {n}", TARGETS[k].name));
+            }
         }
+        assert!(
+            failures.is_empty(),
+            "differ from the lone instance: {}",
+            failures.join(", ")
+        );
     });
 }

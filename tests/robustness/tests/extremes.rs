@@ -1,4 +1,4 @@
-//! Finite extremes for every input and parameter of both FMUs (see
+//! Finite extremes for every input and parameter of every FMU (see
 //! `robustness::extremes`), each under a deadline: a case that does not return within it is
 //! a hang of the FMU. Every case runs: the hangs this suite found are bounded by the
 //! declarations now, and a new one fails here rather than being listed and skipped.
@@ -20,8 +20,14 @@ fn extremes_run_finite_or_fail_cleanly_and_recover() {
         let r = reference(t);
         for (v, phase, x) in cases(t) {
             let r = r.clone();
-            let result = within(DEADLINE, move || check(t, v, phase, x, &r));
-            match result.and_then(|inner| inner) {
+            let result =
+                within(DEADLINE, move || check(t, v, phase, x, &r)).and_then(|inner| inner);
+            robustness::record::ran(
+                "numbers: finite extremes run or refused cleanly",
+                t,
+                result.is_ok(),
+            );
+            match result {
                 Ok(verdict) => {
                     let key = match verdict {
                         Verdict::Ran => "ran, outputs finite".to_string(),

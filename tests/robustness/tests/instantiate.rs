@@ -33,6 +33,11 @@ fn every_bad_argument_is_refused_with_a_message_and_good_uris_are_accepted() {
                         .ok_or(format!("log lacks \"{why}\": {log:?}"))
                 }
             };
+            let category = match case.refusal {
+                Some(_) => "instantiate: bad arguments refused",
+                None => "instantiate: resource URIs accepted",
+            };
+            robustness::record::ran(category, t, verdict.is_ok());
             if let Err(e) = verdict {
                 failures.push(format!("{}: {}: {e}", t.name, case.name));
             }

@@ -1,5 +1,5 @@
 //! The call-sequence matrix: every FMI 2.0 Co-Simulation function in every state a
-//! synchronous FMU has, for both FMUs, through their C ABI, generated from the oracle table.
+//! synchronous FMU has, for every FMU, through their C ABI, generated from the oracle table.
 //! What the standard allows succeeds (or gives the documented answer: `fmi2Discard` for a
 //! status a synchronous FMU cannot provide, `fmi2Error` naming the capability flag for the
 //! three unsupported capabilities) and moves the state as the standard's diagram says; what
@@ -76,20 +76,25 @@ fn check(t: &Target, mode: Mode, f: &'static str) -> Result<(), String> {
 }
 
 #[test]
-fn every_function_in_every_state_of_both_fmus() {
+fn every_function_in_every_state_of_every_fmu() {
     let mut failures = Vec::new();
     let mut cases = 0;
     for t in TARGETS {
         for mode in Mode::synchronous() {
             for row in oracle::rows() {
-                if let Err(e) = check(t, mode, row.function) {
+                let result = check(t, mode, row.function);
+                robustness::record::ran(
+                    "call-sequence matrix (function × state, C ABI)",
+                    t,
+                    result.is_ok(),
+                );
+                if let Err(e) = result {
                     failures.push(e);
                 }
                 cases += 1;
             }
         }
     }
-    assert_eq!(cases, robustness::summary::matrix_cases());
     assert!(
         failures.is_empty(),
         "{} of {cases} failed:\n{}",

@@ -17,7 +17,7 @@ use fmi_host::Status;
 use robustness::host::{configured, initialize, run};
 use robustness::{TARGETS, Target};
 
-use robustness::summary::MEMORY_CYCLES as CYCLES;
+const CYCLES: usize = 10_000;
 const WARM_UP: usize = 500;
 const BOUND: u64 = 2 << 20;
 
@@ -58,6 +58,12 @@ fn ten_thousand_instantiate_free_cycles_do_not_grow_memory() {
         }
         let after = rss_bytes();
         let growth = after.saturating_sub(before);
+        robustness::record::ran_many(
+            "memory: instantiate/free cycles (RSS)",
+            t,
+            CYCLES,
+            if growth <= BOUND { 0 } else { CYCLES },
+        );
         println!(
             "{}: RSS {before} -> {after} bytes over {CYCLES} cycles",
             t.name

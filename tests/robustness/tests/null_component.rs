@@ -1,4 +1,4 @@
-//! A NULL component in every function of both FMUs: `fmi2Error`, no crash, and a live
+//! A NULL component in every function of every FMU: `fmi2Error`, no crash, and a live
 //! instance of the same FMU is unaffected (nothing is logged to it, its run goes on).
 
 use fmi_host::Status;
@@ -14,6 +14,7 @@ fn a_null_component_is_an_error_in_every_function() {
         let mut called = 0;
         for row in rows() {
             if let Some(s) = robustness::null_component::call(t.fmu().api(), row.function) {
+                robustness::record::ran("NULL component, every function", t, s == Status::Error);
                 assert_eq!(s, Status::Error, "{}: {}", t.name, row.function);
                 called += 1;
             }

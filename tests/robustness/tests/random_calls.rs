@@ -1,4 +1,4 @@
-//! Property-based random call sequences through the C ABI of both FMUs (see
+//! Property-based random call sequences through the C ABI of every FMU (see
 //! `robustness::random`): no crash, every status defined, the state machine's rules held
 //! after every call. 2 × 100 sequences of 500 operations: 100,000 calls per CI run, more
 //! with `PROPTEST_CASES`.
@@ -82,10 +82,13 @@ fn check_target(t: &'static Target) -> usize {
         session.finish();
         Ok(())
     });
+    let calls = calls.into_inner();
+    let category = "random calls (proptest, state machine checked)";
+    robustness::record::ran_many(category, t, calls, usize::from(result.is_err()));
     if let Err(e) = result {
         panic!("{e}");
     }
-    calls.into_inner()
+    calls
 }
 
 #[test]
@@ -97,5 +100,8 @@ fn random_call_sequences_keep_the_state_machine() {
         total += n;
     }
     println!("{total} random calls in all");
-    assert!(total >= 2 * OPS * sequences() as usize, "{total}");
+    assert!(
+        total >= TARGETS.len() * OPS * sequences() as usize,
+        "{total}"
+    );
 }

@@ -1,47 +1,38 @@
-//! The coverage summary: printed by the test command (`cargo test -p robustness --test
-//! summary -- --nocapture`, or `cargo run -p robustness --bin coverage_summary`) and kept in
-//! README.md and docs/robustness.md, which this test holds to the counts of the lists that
-//! actually run.
-//! After a change of the lists or of an FMU's declaration, refresh the document with
-//! `ROBUSTNESS_BLESS=1 cargo test -p robustness --test summary`.
+//! The coverage table is built from what ran: a case counts once per record, failures show,
+//! a category that did not run on an FMU shows as not run, and nothing else appears.
 
-use std::path::PathBuf;
+use robustness::record::Record;
+use robustness::summary::{table, unlisted};
 
-const BEGIN: &str = "<!-- coverage-summary:begin (generated: ROBUSTNESS_BLESS=1 cargo test -p robustness --test summary) -->\n";
-const END: &str = "<!-- coverage-summary:end -->";
-
-fn doc_paths() -> [PathBuf; 2] {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    [root.join("README.md"), root.join("docs/robustness.md")]
+fn record(category: &str, fmu: &str, cases: usize, failed: usize) -> Record {
+    Record {
+        category: category.into(),
+        fmu: fmu.into(),
+        cases,
+        failed,
+    }
 }
 
 #[test]
-fn the_summary_is_printed_and_the_documents_are_current() {
-    let table = robustness::summary::table();
-    println!("{table}");
-    for path in doc_paths() {
-        check_document(&path, &table);
-    }
-}
-
-fn check_document(path: &std::path::Path, table: &str) {
-    let doc = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let (Some(a), Some(b)) = (doc.find(BEGIN), doc.find(END)) else {
-        panic!("{} lacks the coverage-summary markers", path.display());
-    };
-    let current = &doc[a + BEGIN.len()..b];
-    if current == table {
-        return;
-    }
-    if std::env::var_os("ROBUSTNESS_BLESS").is_some() {
-        let updated = format!("{}{BEGIN}{table}{}", &doc[..a], &doc[b..]);
-        std::fs::write(path, updated).unwrap();
-        println!("updated {}", path.display());
-    } else {
-        panic!(
-            "{} is out of date; run ROBUSTNESS_BLESS=1 cargo test -p robustness --test summary\n\
-             expected:\n{table}",
-            path.display()
-        );
-    }
+fn the_table_counts_the_records_and_only_them() {
+    let records = [
+        record("matrix", "A", 3, 0),
+        record("matrix", "A", 2, 1),
+        record("memory", "B", 10, 0),
+        record("matrix", "B", 4, 0),
+        record("gone", "C", 1, 0),
+    ];
+    let t = table(&records, &["A", "B"]);
+    assert_eq!(
+        t,
+        "| category | A | B | total |\n|---|---:|---:|---:|\n\
+         | gone | - | - | 1 |\n\
+         | matrix | 5 (1 failed) | 4 | 9 (1 failed) |\n\
+         | memory | - | 10 | 10 |\n"
+    );
+    assert_eq!(unlisted(&records, &["A", "B"]), ["C"]);
+    assert_eq!(
+        table(&[], &["A"]),
+        "| category | A | total |\n|---|---:|---:|\n"
+    );
 }

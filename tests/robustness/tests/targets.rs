@@ -1,17 +1,16 @@
 //! The FMUs under test are the real ones: their libraries export exactly the FMI functions,
 //! and accept the GUID this crate computes from the declarations it compiles in.
 
-use fmi_host::{FMI2_CS_FUNCTIONS, Status, cdylib_path, exported_symbols};
-use robustness::TARGETS;
+use fmi_host::Status;
 use robustness::host::{instance, run, stepping};
-use std::collections::BTreeSet;
+use robustness::{TARGETS, record};
 
 #[test]
-fn both_libraries_export_exactly_the_fmi_functions() {
-    let expected: BTreeSet<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+fn every_library_exports_exactly_the_fmi_functions() {
     for t in TARGETS {
-        let path = cdylib_path(t.library).unwrap();
-        assert_eq!(exported_symbols(&path).unwrap(), expected, "{}", t.name);
+        record::case("exports: the FMI 2.0 functions only", t, || {
+            fmu_test_kit::exports::only_the_fmi_functions(t.library)
+        });
     }
 }
 

@@ -17,10 +17,13 @@
 
 use fmi_host::{Status, sys};
 use robustness::host::{configure, instance};
-use robustness::summary::{DRIFT_STEPS, DRIFT_STEPS_DEBUG};
-use robustness::{CONTROLLER, Target};
+use robustness::{CONTROLLER, Target, record};
 
 const H: f64 = 1e-3;
+/// Steps of the clock test in the release run, and unoptimized.
+const DRIFT_STEPS: usize = 1_000_000;
+const DRIFT_STEPS_DEBUG: usize = 20_000;
+const CLOCK: &str = "clock: 1 ms steps without drift";
 
 fn steps() -> usize {
     std::env::var("ROBUSTNESS_DRIFT_STEPS")
@@ -81,6 +84,7 @@ fn a_million_steps_do_not_drift_from_n_h() {
             "step {n}: not the host's point + h"
         );
     }
+    record::ran_many(CLOCK, t, n_steps, 0);
     println!("{n_steps} steps of {H} s: FMU time within {worst} ulp of n·h throughout");
 }
 

@@ -30,13 +30,15 @@ fn memcheck(args: &[&str]) -> (bool, String) {
 #[test]
 fn the_closed_loop_is_clean_under_memcheck() {
     let (ok, log) = memcheck(&[]);
-    assert!(ok, "memcheck failed:\n{log}");
-    assert!(log.contains("closed loop ok"), "{log}");
-    assert!(log.contains("ERROR SUMMARY: 0 errors"), "{log}");
-    assert!(
-        log.contains("definitely lost: 0 bytes") || log.contains("All heap blocks were freed"),
-        "{log}"
-    );
+    let clean = ok
+        && log.contains("closed loop ok")
+        && log.contains("ERROR SUMMARY: 0 errors")
+        && (log.contains("definitely lost: 0 bytes") || log.contains("All heap blocks were freed"));
+    // The closed loop runs the plant and the controller (`robustness::closed_loop`).
+    for t in [&robustness::PLANT, &robustness::CONTROLLER] {
+        robustness::record::ran("valgrind memcheck: FMUs in the closed-loop run", t, clean);
+    }
+    assert!(clean, "memcheck failed or found errors:\n{log}");
 }
 
 #[test]
