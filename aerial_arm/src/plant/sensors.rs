@@ -24,6 +24,11 @@ const ATTITUDE_CHANNELS: [usize; 6] = [2, 3, 4, 7, 8, 9];
 /// `n · h`, and no meaningful substep is this short.
 pub(crate) const SNAP: f64 = 1e-9;
 
+/// The last sample index a clock may reach: up to 2^52 every integer, hence every instant
+/// k / rate, is distinct in f64; beyond, `k + 1` can name the same instant as `k` and a
+/// clock would never pass the time (at 500 Hz this is 285 000 years of simulated time).
+const MAX_SAMPLE_INDEX: f64 = 4_503_599_627_370_496.0;
+
 /// A grid of instants k / rate, k ∈ ℕ; the next one not yet taken.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Clock {
@@ -105,12 +110,27 @@ impl Sensors {
         sensors
     }
 
+    /// Refuses a time at which the configured clocks' sample indices pass
+    /// [`MAX_SAMPLE_INDEX`]: a start time of 1e300 s, or a restored state's.
+    pub fn check_time(config: &SensorConfig, time: f64) -> Result<(), String> {
+        let (rate_pos, rate_att) = clock_rates(config);
+        let fastest = rate_pos.max(rate_att);
+        if time * fastest >= MAX_SAMPLE_INDEX {
+            return Err(format!(
+                "t = {time} s is beyond the sensors' clock at {fastest} Hz (its sample index \
+                 would pass 2^52, where consecutive instants are no longer distinct)"
+            ));
+        }
+        Ok(())
+    }
+
     /// For a state restored from bytes at `time`: the configuration is valid, each clock has
     /// the rate `new` derives from it, and its next instant is the first after `time`, as
     /// `fire` leaves it. Otherwise a doctored clock (a rate of 1e300 Hz, an instant far
     /// behind the time) would make `fire` and the integrator take samples without end.
     pub fn check_restored(&self, time: f64) -> Result<(), String> {
         self.config.validate()?;
+        Self::check_time(&self.config, time)?;
         let rates = clock_rates(&self.config);
         for (name, clock, rate) in [
             ("position", &self.position_clock, rates.0),

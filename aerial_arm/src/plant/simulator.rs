@@ -62,6 +62,7 @@ impl Plant {
         if !start_time.is_finite() {
             return Err(format!("start time = {start_time} must be finite"));
         }
+        Sensors::check_time(&config.sensors, start_time)?;
         let (mut q, mut qd) = config.initial;
         if !config.params.elastic_joint {
             q[THETA1M] = q[THETA12];

@@ -64,6 +64,7 @@ impl Plant3 {
         if !start_time.is_finite() {
             return Err(format!("start time = {start_time} must be finite"));
         }
+        crate::plant::sensors::Sensors::check_time(&config.planar.sensors, start_time)?;
         let planar = &config.planar;
         let (q, mut qd) = planar.initial;
         let mut q = q;

@@ -105,3 +105,17 @@ fn serde_round_trip_continues_bit_for_bit() {
     assert_eq!(restored, p);
     assert!(max_diff(&p.measured(), &p.truth()) > 0.0);
 }
+
+#[test]
+fn a_start_beyond_the_clocks_exact_range_is_refused_not_overflowed() {
+    // 1e15 s at 500 Hz is sample 5e17, past 2^52 (4.5e15): k + 1 would name instant k again
+    // and the clock would spin; at 1e300 s the index would overflow u64.
+    for start in [1e15, 1e300] {
+        let err = Plant::new(sampled(), start).unwrap_err();
+        assert!(err.contains("2^52"), "{err}");
+    }
+    // 1e9 s (32 years) is sample 5e11: fine, and sampled on the grid.
+    let mut p = Plant::new(sampled(), 1e9).expect("a late start within range");
+    run(&mut p, 1e-3, 40, [0.0; 3]);
+    assert!(p.measured().iter().all(|x| x.is_finite()));
+}
