@@ -5,7 +5,7 @@ use fmi_export::{FmuModel, Log, ModelError, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{DESCRIPTION, vr};
+use crate::variables::*;
 
 /// The bridge FMU. `None` until `fmi2ExitInitializationMode` (and after a reset).
 #[derive(Serialize, Deserialize)]
@@ -13,57 +13,43 @@ pub struct BridgeFmu {
     bridge: Option<Bridge>,
 }
 
-fn real(values: &Values, vr: u32) -> f64 {
-    values.reals[vr as usize]
-}
-
 pub fn params_from(values: &Values) -> BridgeParams {
     BridgeParams {
-        ke: real(values, vr::KE),
-        c: real(values, vr::C),
-        jm: real(values, vr::JM),
-        stiffness_ref: real(values, vr::STIFFNESS_SETTING),
-        omega: real(values, vr::OMEGA_SERVO),
-        zeta: real(values, vr::ZETA_SERVO),
-        max_step: real(values, vr::INTEGRATION_STEP),
+        ke: values[KE],
+        c: values[C],
+        jm: values[JM],
+        stiffness_ref: values[STIFFNESS_SETTING],
+        omega: values[OMEGA_SERVO],
+        zeta: values[ZETA_SERVO],
+        max_step: values[INTEGRATION_STEP],
     }
 }
 
 fn shaft(values: &Values) -> Shaft {
+    let [theta12, theta1, theta12_dot, theta1_dot] = values[SHAFT];
     Shaft {
-        theta12: real(values, vr::THETA12),
-        theta1: real(values, vr::THETA1),
-        theta12_dot: real(values, vr::THETA12_DOT),
-        theta1_dot: real(values, vr::THETA1_DOT),
+        theta12,
+        theta1,
+        theta12_dot,
+        theta1_dot,
     }
 }
 
 /// The outputs that depend on the inputs directly.
 fn write_commands(bridge: &Bridge, values: &mut Values) {
     let s = shaft(values);
-    let (e, r) = bridge.commands(real(values, vr::TAU), &s);
-    for (vr, v) in [
-        (vr::THETA_EQ, r),
-        (vr::EQUILIBRIUM, e),
-        (vr::TAU_MODEL, bridge.link_torque(s.theta12)),
-        (
-            vr::U_R_PLANT,
-            Bridge::pvtol_torque(
-                real(values, vr::U_R),
-                real(values, vr::TAU),
-                real(values, vr::TAU_JOINT),
-            ),
-        ),
-    ] {
-        values.reals[vr as usize] = v;
-    }
+    let (e, r) = bridge.commands(values[TAU], &s);
+    values[THETA_EQ] = r;
+    values[EQUILIBRIUM] = e;
+    values[TAU_MODEL] = bridge.link_torque(s.theta12);
+    values[U_R_PLANT] = Bridge::pvtol_torque(values[U_R], values[TAU], values[TAU_JOINT]);
 }
 
 fn write_outputs(bridge: &Bridge, values: &mut Values) {
     let (theta_m, omega_m) = bridge.rotor();
-    values.reals[vr::THETA1M_MEAS as usize] = theta_m;
-    values.reals[vr::THETA1M_DOT_MEAS as usize] = omega_m;
-    values.reals[vr::STIFFNESS_REF as usize] = bridge.params().stiffness_ref;
+    values[THETA1M_MEAS] = theta_m;
+    values[THETA1M_DOT_MEAS] = omega_m;
+    values[STIFFNESS_REF] = bridge.params().stiffness_ref;
     write_commands(bridge, values);
 }
 
@@ -84,8 +70,8 @@ impl FmuModel for BridgeFmu {
     ) -> Result<(), ModelError> {
         let bridge = Bridge::new(
             params_from(values),
-            real(values, vr::THETA1M_0),
-            real(values, vr::THETA1M_DOT_0),
+            values[THETA1M_0],
+            values[THETA1M_DOT_0],
         )
         .map_err(ModelError)?;
         write_outputs(&bridge, values);
@@ -112,7 +98,7 @@ impl FmuModel for BridgeFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("do_step before initialization"))?;
         let s = shaft(values);
-        let result = bridge.step(h, real(values, vr::TAU), s.theta12, s.theta12_dot);
+        let result = bridge.step(h, values[TAU], s.theta12, s.theta12_dot);
         write_outputs(bridge, values);
         result.map_err(ModelError)
     }

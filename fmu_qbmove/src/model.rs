@@ -8,7 +8,7 @@ use fmi_export::{FmuModel, Log, ModelError, Severity, Values};
 use model_description::ModelDescription;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{DESCRIPTION, vr};
+use crate::variables::*;
 
 /// The device FMU. `None` until `fmi2ExitInitializationMode` (and after a reset).
 #[derive(Serialize, Deserialize)]
@@ -16,53 +16,43 @@ pub struct QbmoveFmu {
     device: Option<Qbmove>,
 }
 
-fn real(values: &Values, vr: u32) -> f64 {
-    values.reals[vr as usize]
-}
-
 /// The device's parameters in `values`.
 pub fn params_from(values: &Values) -> QbmoveParams {
     QbmoveParams {
         springs: Springs {
-            k: [real(values, vr::SPRING_K1), real(values, vr::SPRING_K2)],
-            a: [real(values, vr::SPRING_A1), real(values, vr::SPRING_A2)],
-            max_def: real(values, vr::MAX_DEF),
+            k: values[SPRING_K],
+            a: values[SPRING_A],
+            max_def: values[MAX_DEF],
         },
-        jm: real(values, vr::MOTOR_J),
-        bm: real(values, vr::MOTOR_D),
-        kp: real(values, vr::KP_MOTOR),
-        kd: real(values, vr::KD_MOTOR),
-        tau_max: real(values, vr::TAU_MAX_MOTOR),
-        preset_max: real(values, vr::PRESET_MAX),
-        rate_meas: real(values, vr::RATE_MEAS),
-        max_step: real(values, vr::INTEGRATION_STEP),
+        jm: values[MOTOR_J],
+        bm: values[MOTOR_D],
+        kp: values[KP_MOTOR],
+        kd: values[KD_MOTOR],
+        tau_max: values[TAU_MAX_MOTOR],
+        preset_max: values[PRESET_MAX],
+        rate_meas: values[RATE_MEAS],
+        max_step: values[INTEGRATION_STEP],
     }
 }
 
 /// The encoders' noise in `values`: Table II's levels, switched and seeded as the plant's
 /// (the seed's 32 bits, as the plant reads its `noise_seed`).
 pub fn noise_from(values: &Values) -> EncoderNoise {
-    EncoderNoise::table_two(
-        values.booleans[vr::NOISE_ENABLED as usize],
-        u64::from(values.integers[vr::NOISE_SEED as usize] as u32),
-    )
+    EncoderNoise::table_two(values[NOISE_ENABLED], u64::from(values[NOISE_SEED] as u32))
 }
 
 /// The command on the inputs, by `command_mode`; an unknown mode is an error naming it.
 pub fn command_from(values: &Values) -> Result<Command, String> {
-    let eq = real(values, vr::THETA_EQ);
-    match values.integers[vr::COMMAND_MODE as usize] {
-        0 => Ok(Command::Motors([
-            real(values, vr::MOTOR_REF_1),
-            real(values, vr::MOTOR_REF_2),
-        ])),
+    let eq = values[THETA_EQ];
+    match values[COMMAND_MODE] {
+        0 => Ok(Command::Motors(values[MOTOR_REFS])),
         1 => Ok(Command::EqPreset {
             eq,
-            preset: real(values, vr::PRESET),
+            preset: values[PRESET],
         }),
         2 => Ok(Command::EqStiffness {
             eq,
-            stiffness: real(values, vr::STIFFNESS_REF),
+            stiffness: values[STIFFNESS_REF],
         }),
         other => Err(format!(
             "command_mode = {other} must be 0 (motor references), 1 (equilibrium + preset) or \
@@ -73,45 +63,27 @@ pub fn command_from(values: &Values) -> Result<Command, String> {
 
 /// The shaft angle θ12 − θ1 and its rate.
 fn shaft(values: &Values) -> (f64, f64) {
-    (
-        real(values, vr::THETA12) - real(values, vr::THETA1),
-        real(values, vr::THETA12_DOT) - real(values, vr::THETA1_DOT),
-    )
+    let [theta12, theta1, theta12_dot, theta1_dot] = values[PLANT_ANGLES];
+    (theta12 - theta1, theta12_dot - theta1_dot)
 }
 
 /// The outputs that depend on the shaft's angle (an input): torque, stiffness, deflection.
 fn write_shaft_outputs(device: &Qbmove, values: &mut Values) {
     let (q, _) = shaft(values);
     let (theta, _) = device.motors();
-    for (vr, v) in [
-        (vr::TAU_JOINT, device.torque(q)),
-        (vr::JOINT_STIFFNESS, device.stiffness(q)),
-        (vr::DEFLECTION, q - 0.5 * (theta[0] + theta[1])),
-    ] {
-        values.reals[vr as usize] = v;
-    }
+    values[TAU_JOINT] = device.torque(q);
+    values[JOINT_STIFFNESS] = device.stiffness(q);
+    values[DEFLECTION] = q - 0.5 * (theta[0] + theta[1]);
 }
 
 fn write_outputs(device: &Qbmove, values: &mut Values) {
     let (theta, omega) = device.motors();
-    let meas = device.measured();
-    let torques = device.motor_torques();
-    for (vr, v) in [
-        (vr::MOTOR_1_MEAS, meas[0]),
-        (vr::MOTOR_2_MEAS, meas[1]),
-        (vr::SHAFT_MEAS, meas[2]),
-        (vr::MOTOR_1_DOT_MEAS, meas[3]),
-        (vr::MOTOR_2_DOT_MEAS, meas[4]),
-        (vr::SHAFT_DOT_MEAS, meas[5]),
-        (vr::MOTOR_1, theta[0]),
-        (vr::MOTOR_2, theta[1]),
-        (vr::MOTOR_1_DOT, omega[0]),
-        (vr::MOTOR_2_DOT, omega[1]),
-        (vr::MOTOR_TORQUE_1, torques[0]),
-        (vr::MOTOR_TORQUE_2, torques[1]),
-    ] {
-        values.reals[vr as usize] = v;
-    }
+    let [m1, m2, q, m1_dot, m2_dot, q_dot] = device.measured();
+    values[ANGLE_ENCODERS] = [m1, m2, q];
+    values[RATE_ENCODERS] = [m1_dot, m2_dot, q_dot];
+    values[MOTOR_ANGLES] = theta;
+    values[MOTOR_RATES] = omega;
+    values[MOTOR_TORQUES] = device.motor_torques();
     write_shaft_outputs(device, values);
 }
 

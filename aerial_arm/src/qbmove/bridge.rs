@@ -45,6 +45,7 @@ pub struct BridgeParams {
 /// Default servo model: the Qbmove's position loop, ω = √(kp / J) = √(250 / 0.0233) and
 /// ζ = kd / (2 √(kp J)) = 1 at its defaults.
 pub const OMEGA_SERVO: f64 = 103.58;
+pub const ZETA_SERVO: f64 = 1.0;
 /// Default identified stiffness and damping: `aerialarm identify` on QbmoveVSA + the arm
 /// at stiffness_ref = 8, the springs in series with the servos (docs/qbmove.md).
 pub const KE_IDENTIFIED: f64 = 7.789;
@@ -56,6 +57,9 @@ pub const STIFFNESS_SETTING: f64 = 8.0;
 /// believe any Jm; the report's gains and trajectories are made for this one (with the
 /// Qbmove's own 2 × 0.0233 the ideal Case-E oscillation study itself diverges).
 pub const JM_BELIEVED: f64 = crate::params::JM_NOMINAL;
+/// Default integration step of the believed rotor [s]: its fastest mode, √(ke / Jm) at the
+/// defaults, is far below 1 / step, so RK4's error is negligible.
+pub const DEFAULT_BRIDGE_STEP: f64 = 1e-4;
 
 impl BridgeParams {
     pub fn validate(&self) -> Result<(), String> {

@@ -12,6 +12,10 @@ use super::params::QbmoveParams;
 /// degrees for radians) is refused rather than wound up.
 pub const MOTOR_REF_MAX: f64 = std::f64::consts::PI;
 
+/// The stiffness command by default [N m/rad], near the stiff end of the presets' range
+/// (0.034 to 9.3 N m/rad with the plugin's springs).
+pub const STIFFNESS_REF_DEFAULT: f64 = 8.0;
+
 /// One command, as set on the FMU's inputs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Command {
