@@ -4,52 +4,32 @@
 //! believed rotor off the link and moving, so that no product with a zero hides a
 //! dependency.
 
-use fmi_export::initial_dependencies::{base, check, observe, set};
+use fmi_export::Values;
+use fmi_export::initial_dependencies::base;
 use fmu_bridge::BridgeFmu;
-use model_description::{ModelDescription, Start};
+use fmu_bridge::variables::*;
+use fmu_test_kit::initial_dependencies::are_observed;
 
-fn reals(md: &ModelDescription, v: &mut fmi_export::Values, pairs: &[(&str, f64)]) {
-    for &(name, x) in pairs {
-        set(md, v, name, Start::Real(x));
-    }
-}
-
-const OFF_ZERO: [(&str, f64); 10] = [
-    ("tau", 0.8),
-    ("theta12", 0.3),
-    ("theta1", 0.1),
-    ("theta12_dot", 0.7),
-    ("theta1_dot", -0.2),
-    ("u_r", -0.5),
-    ("tau_joint", 0.6),
-    ("theta1m_0", 0.35),
-    ("theta1m_dot_0", 0.9),
-    ("c", 0.01),
-];
-
-fn bases() -> Vec<fmi_export::Values> {
+fn bases() -> Vec<Values> {
     vec![
         base::<BridgeFmu>(|_, _| {}),
-        base::<BridgeFmu>(|md, v| reals(md, v, &OFF_ZERO)),
+        base::<BridgeFmu>(|_, v| {
+            v[TAU] = 0.8;
+            v[SHAFT] = [0.3, 0.1, 0.7, -0.2];
+            for (handle, x) in [
+                (U_R, -0.5),
+                (TAU_JOINT, 0.6),
+                (THETA1M_0, 0.35),
+                (THETA1M_DOT_0, 0.9),
+                (C, 0.01),
+            ] {
+                v[handle] = x;
+            }
+        }),
     ]
 }
 
 #[test]
 fn declared_initial_dependencies_are_the_observed_ones() {
-    if std::env::var("PRINT_OBSERVED").is_ok() {
-        let mut seen = std::collections::BTreeMap::new();
-        for b in bases() {
-            for (u, ks) in observe::<BridgeFmu>(&b) {
-                seen.entry(u)
-                    .or_insert_with(std::collections::BTreeSet::new)
-                    .extend(ks);
-            }
-        }
-        for (u, ks) in seen {
-            println!("{u}: {ks:?}");
-        }
-    }
-    if let Err(problems) = check::<BridgeFmu>(&bases()) {
-        panic!("{}", problems.join("\n"));
-    }
+    are_observed::<BridgeFmu>(&bases());
 }

@@ -1,36 +1,14 @@
 //! The adaptor through `FmuModel`, as the FMI layer drives it (no FFI), and the
 //! declaration.
 
-use fmi_export::{FmuModel, Log, Severity, Values};
+use fmi_export::{FmuModel, Values};
 use fmu_qbmove::QbmoveFmu;
+use fmu_qbmove::variables::*;
+use fmu_test_kit::Recorder;
 use model_description::VarType;
 
-#[derive(Default)]
-struct Recorder(Vec<(Severity, String)>);
-
-impl Log for Recorder {
-    fn log(&mut self, severity: Severity, message: &str) {
-        self.0.push((severity, message.to_string()));
-    }
-}
-
-fn vr(name: &str) -> usize {
-    QbmoveFmu::description()
-        .by_name(name)
-        .unwrap_or_else(|| panic!("{name} is declared"))
-        .vr as usize
-}
-
-fn set(values: &mut Values, name: &str, x: f64) {
-    values.reals[vr(name)] = x;
-}
-
-fn get(values: &Values, name: &str) -> f64 {
-    values.reals[vr(name)]
-}
-
 fn start() -> Values {
-    Values::from_start_values(QbmoveFmu::description())
+    fmu_test_kit::start_values::<QbmoveFmu>()
 }
 
 fn initialized(values: &mut Values) -> Result<QbmoveFmu, String> {
@@ -42,11 +20,8 @@ fn initialized(values: &mut Values) -> Result<QbmoveFmu, String> {
 
 #[test]
 fn declaration_is_valid_fmi() {
+    fmu_test_kit::declaration::is_valid_fmi::<QbmoveFmu>("QbmoveVSA");
     let md = QbmoveFmu::description();
-    if let Err(errors) = md.validate() {
-        panic!("{errors:#?}");
-    }
-    assert_eq!(md.info.model_identifier, "QbmoveVSA");
     let tau = md.by_name("tau_joint").unwrap();
     assert_eq!(tau.depends_on, &["theta12", "theta1"]);
     assert_eq!(md.by_name("command_mode").unwrap().ty, VarType::Integer);
@@ -56,22 +31,22 @@ fn declaration_is_valid_fmi() {
 fn bad_parameters_and_commands_are_refused_naming_the_variable() {
     type Edit = fn(&mut Values);
     let cases: [(&str, Edit); 9] = [
-        ("spring_k1", |v| set(v, "spring_k1", 0.0)),
-        ("spring_a2", |v| set(v, "spring_a2", 0.0)),
-        ("motor_J", |v| set(v, "motor_J", 0.0)),
-        ("preset_max", |v| set(v, "preset_max", 0.9)),
-        ("stiffness_ref", |v| set(v, "stiffness_ref", 50.0)),
-        ("stiffness_ref", |v| set(v, "stiffness_ref", 0.01)),
+        ("spring_k1", |v| v[SPRING_K1] = 0.0),
+        ("spring_a2", |v| v[SPRING_A2] = 0.0),
+        ("motor_J", |v| v[MOTOR_J] = 0.0),
+        ("preset_max", |v| v[PRESET_MAX] = 0.9),
+        ("stiffness_ref", |v| v[STIFFNESS_REF] = 50.0),
+        ("stiffness_ref", |v| v[STIFFNESS_REF] = 0.01),
         ("preset", |v| {
-            v.integers[0] = 1;
-            set(v, "preset", 0.75);
+            v[COMMAND_MODE] = 1;
+            v[PRESET] = 0.75;
         }),
         ("motor_ref_2", |v| {
-            v.integers[0] = 1;
-            set(v, "theta_eq", -3.0);
-            set(v, "preset", 0.5);
+            v[COMMAND_MODE] = 1;
+            v[THETA_EQ] = -3.0;
+            v[PRESET] = 0.5;
         }),
-        ("command_mode", |v| v.integers[0] = 3),
+        ("command_mode", |v| v[COMMAND_MODE] = 3),
     ];
     for (name, edit) in cases {
         let mut values = start();
@@ -84,7 +59,7 @@ fn bad_parameters_and_commands_are_refused_naming_the_variable() {
     // A command that goes bad during the run is refused by the step, by name.
     let mut values = start();
     let mut fmu = initialized(&mut values).unwrap();
-    set(&mut values, "stiffness_ref", 100.0);
+    values[STIFFNESS_REF] = 100.0;
     let error = fmu
         .do_step(&mut values, 0.0, 1e-3, &mut Recorder::default())
         .unwrap_err();
@@ -97,33 +72,33 @@ fn torque_and_stiffness_follow_the_shaft_input_at_once() {
     // no torque and a stiffness of 8; moving θ12 (or θ1) moves the torque before any step.
     let mut values = start();
     let mut fmu = initialized(&mut values).unwrap();
-    assert!(get(&values, "tau_joint").abs() < 1e-12);
-    assert!((get(&values, "joint_stiffness") - 8.0).abs() < 1e-8);
-    set(&mut values, "theta12", 0.01);
+    assert!(values[TAU_JOINT].abs() < 1e-12);
+    assert!((values[JOINT_STIFFNESS] - 8.0).abs() < 1e-8);
+    values[THETA12] = 0.01;
     fmu.update_outputs(&mut values).unwrap();
-    let tau = get(&values, "tau_joint");
+    let tau = values[TAU_JOINT];
     // −2 k cosh(a p) sinh(a δ) = −8 sinh(a δ) / a at δ = 0.01: −0.0801 N m.
     let expected = -8.0 * (8.9992_f64 * 0.01).sinh() / 8.9992;
     assert!((tau - expected).abs() < 1e-8, "{tau} vs {expected}");
-    set(&mut values, "theta1", 0.01);
+    values[THETA1] = 0.01;
     fmu.update_outputs(&mut values).unwrap();
-    assert!(get(&values, "tau_joint").abs() < 1e-12);
+    assert!(values[TAU_JOINT].abs() < 1e-12);
 }
 
 #[test]
 fn the_encoders_sample_at_500_hz() {
     let mut values = start();
-    values.integers[0] = 1;
-    set(&mut values, "preset", 0.3);
+    values[COMMAND_MODE] = 1;
+    values[PRESET] = 0.3;
     let mut fmu = initialized(&mut values).unwrap();
-    set(&mut values, "theta_eq", 0.1);
+    values[THETA_EQ] = 0.1;
     let mut log = Recorder::default();
     let mut changed = Vec::new();
-    let mut last = get(&values, "motor_1_meas");
+    let mut last = values[MOTOR_1_MEAS];
     for k in 0..10 {
         fmu.do_step(&mut values, k as f64 * 1e-3, 1e-3, &mut log)
             .unwrap();
-        let now = get(&values, "motor_1_meas");
+        let now = values[MOTOR_1_MEAS];
         if now != last {
             changed.push(k + 1);
         }
@@ -135,39 +110,32 @@ fn the_encoders_sample_at_500_hz() {
 /// After 0.1 s of a moving link, with the noise off (`None`) or on with a seed: the six
 /// encoders, the true motor state with the shaft's torque and deflection, the stiffness.
 fn encoders_after_a_swing(noise: Option<i32>) -> ([f64; 6], [f64; 6], f64) {
-    const MEAS: [&str; 6] = [
-        "motor_1_meas",
-        "motor_2_meas",
-        "shaft_meas",
-        "motor_1_dot_meas",
-        "motor_2_dot_meas",
-        "shaft_dot_meas",
-    ];
     let mut values = start();
     if let Some(seed) = noise {
-        values.booleans[vr("noise_enabled")] = true;
-        values.integers[vr("noise_seed")] = seed;
+        values[NOISE_ENABLED] = true;
+        values[NOISE_SEED] = seed;
     }
     let mut fmu = initialized(&mut values).unwrap();
     let mut log = Recorder::default();
     for k in 0..100 {
         let t = k as f64 * 1e-3;
-        set(&mut values, "theta12", 0.05 * (20.0 * t).sin());
-        set(&mut values, "theta12_dot", (20.0 * t).cos());
+        values[THETA12] = 0.05 * (20.0 * t).sin();
+        values[THETA12_DOT] = (20.0 * t).cos();
         fmu.do_step(&mut values, t, 1e-3, &mut log).unwrap();
     }
+    let ([m1, m2, q], [m1_dot, m2_dot, q_dot]) = (values[ANGLE_ENCODERS], values[RATE_ENCODERS]);
+    let ([theta1, theta2], [omega1, omega2]) = (values[MOTOR_ANGLES], values[MOTOR_RATES]);
     (
-        MEAS.map(|n| get(&values, n)),
+        [m1, m2, q, m1_dot, m2_dot, q_dot],
         [
-            "motor_1",
-            "motor_2",
-            "motor_1_dot",
-            "motor_2_dot",
-            "tau_joint",
-            "deflection",
-        ]
-        .map(|n| get(&values, n)),
-        get(&values, "joint_stiffness"),
+            theta1,
+            theta2,
+            omega1,
+            omega2,
+            values[TAU_JOINT],
+            values[DEFLECTION],
+        ],
+        values[JOINT_STIFFNESS],
     )
 }
 

@@ -3,79 +3,43 @@
 //! from bases that turn every switch a dependency can hide behind: each command mode, the
 //! shaft off the equilibrium and moving (a spring on its stop in one), noise on.
 
-use fmi_export::initial_dependencies::{base, check, observe, set};
+use fmi_export::Values;
+use fmi_export::initial_dependencies::base;
 use fmu_qbmove::QbmoveFmu;
-use model_description::{ModelDescription, Start};
+use fmu_qbmove::variables::*;
+use fmu_test_kit::initial_dependencies::are_observed;
 
-fn reals(md: &ModelDescription, v: &mut fmi_export::Values, pairs: &[(&str, f64)]) {
-    for &(name, x) in pairs {
-        set(md, v, name, Start::Real(x));
-    }
+/// The link and the housing off the origin and moving, every command input off zero, in
+/// `command_mode` `mode`, with the noise on if `noisy`, then `setup`.
+fn moving(mode: i32, noisy: bool, setup: impl FnOnce(&mut Values)) -> Values {
+    base::<QbmoveFmu>(|_, v| {
+        v[PLANT_ANGLES] = [0.3, 0.1, 0.7, -0.2];
+        v[THETA_EQ] = 0.15;
+        v[PRESET] = 0.4;
+        v[STIFFNESS_REF] = 5.0;
+        v[MOTOR_REFS] = [0.5, -0.2];
+        v[COMMAND_MODE] = mode;
+        if noisy {
+            v[NOISE_ENABLED] = true;
+            v[NOISE_SEED] = 3;
+        }
+        setup(v);
+    })
 }
 
-/// The link and the housing off the origin and moving, every command input off zero.
-const MOVING: [(&str, f64); 9] = [
-    ("theta12", 0.3),
-    ("theta1", 0.1),
-    ("theta12_dot", 0.7),
-    ("theta1_dot", -0.2),
-    ("theta_eq", 0.15),
-    ("preset", 0.4),
-    ("stiffness_ref", 5.0),
-    ("motor_ref_1", 0.5),
-    ("motor_ref_2", -0.2),
-];
-
-fn bases() -> Vec<fmi_export::Values> {
-    let mode = |md: &ModelDescription, v: &mut fmi_export::Values, m: i32| {
-        set(md, v, "command_mode", Start::Integer(m));
-    };
-    let noisy = |md: &ModelDescription, v: &mut fmi_export::Values| {
-        set(md, v, "noise_enabled", Start::Boolean(true));
-        set(md, v, "noise_seed", Start::Integer(3));
-    };
+fn bases() -> Vec<Values> {
     vec![
         base::<QbmoveFmu>(|_, _| {}),
-        base::<QbmoveFmu>(|md, v| {
-            reals(md, v, &MOVING);
-            noisy(md, v);
-        }),
-        base::<QbmoveFmu>(|md, v| {
-            reals(md, v, &MOVING);
-            mode(md, v, 1);
-            noisy(md, v);
-        }),
-        base::<QbmoveFmu>(|md, v| {
-            reals(md, v, &MOVING);
-            mode(md, v, 0);
-            noisy(md, v);
-        }),
+        moving(2, true, |_| {}),
+        moving(1, true, |_| {}),
+        moving(0, true, |_| {}),
         // Motor 1 0.85 rad ahead of the shaft: spring 1 past its 0.8 rad stop and within
         // the perturbed 0.88, so that the stop's position shows in torque and stiffness.
-        base::<QbmoveFmu>(|md, v| {
-            reals(md, v, &MOVING);
-            reals(md, v, &[("motor_ref_1", 1.05)]);
-            mode(md, v, 0);
-        }),
+        moving(0, false, |v| v[MOTOR_REF_1] = 1.05),
     ]
 }
 
 #[test]
 fn declared_initial_dependencies_are_the_observed_ones() {
-    if std::env::var("PRINT_OBSERVED").is_ok() {
-        let mut seen = std::collections::BTreeMap::new();
-        for b in bases() {
-            for (u, ks) in observe::<QbmoveFmu>(&b) {
-                seen.entry(u)
-                    .or_insert_with(std::collections::BTreeSet::new)
-                    .extend(ks);
-            }
-        }
-        for (u, ks) in seen {
-            println!("{u}: {ks:?}");
-        }
-    }
-    if let Err(problems) = check::<QbmoveFmu>(&bases()) {
-        panic!("{}", problems.join("\n"));
-    }
+    are_observed::<QbmoveFmu>(&bases());
 }
