@@ -3,6 +3,7 @@
 //! maps them to the device.
 
 pub mod model;
+mod restored;
 pub mod variables;
 
 pub use model::QbmoveFmu;

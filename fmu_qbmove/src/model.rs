@@ -96,6 +96,10 @@ impl FmuModel for QbmoveFmu {
         QbmoveFmu { device: None }
     }
 
+    fn check_restored(&self) -> Result<(), String> {
+        self.device.as_ref().map_or(Ok(()), crate::restored::check)
+    }
+
     fn initialize(
         &mut self,
         values: &mut Values,
