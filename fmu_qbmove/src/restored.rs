@@ -1,8 +1,8 @@
-//! What a device restored from bytes must satisfy: its parameters are ones initialization
-//! could have accepted, i.e. valid and each within its variable's declared range (the FMI
-//! layer refuses a value outside it when the host sets it, but not inside a state), and its
-//! motors and held samples are finite. A rate or an integration step past its bound would
-//! make the next step run for hours.
+//! What a device restored from bytes must satisfy: the device's own check (valid
+//! parameters, finite state, an encoder clock that belongs to its time) and, beyond it, each
+//! parameter within its variable's declared range (the FMI layer refuses a value outside it
+//! when the host sets it, but not inside a state). A rate or an integration step past its
+//! bound would make the next step run for hours.
 
 use aerial_arm::qbmove::Qbmove;
 use model_description::{Real, VarType};
@@ -11,8 +11,8 @@ use crate::variables::*;
 
 /// Refuses a restored `device` that initialization could never have produced.
 pub fn check(device: &Qbmove) -> Result<(), String> {
+    device.check_restored()?;
     let p = device.params();
-    p.validate()?;
     for (handle, v) in [
         (SPRING_K1, p.springs.k[0]),
         (SPRING_K2, p.springs.k[1]),
@@ -29,11 +29,6 @@ pub fn check(device: &Qbmove) -> Result<(), String> {
         (INTEGRATION_STEP, p.max_step),
     ] {
         in_declared_range(handle, v)?;
-    }
-    let ((theta, omega), refs, measured) = (device.motors(), device.refs(), device.measured());
-    let mut state = theta.iter().chain(&omega).chain(&refs).chain(&measured);
-    if !state.all(|x| x.is_finite()) {
-        return Err("the restored motors or encoders are not finite".to_string());
     }
     Ok(())
 }

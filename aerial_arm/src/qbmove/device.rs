@@ -56,6 +56,25 @@ impl EncoderNoise {
 /// Instants closer than this are one (as the plant's sensors do).
 const SNAP: f64 = 1e-12;
 
+/// The last sample index the encoders' clock may reach: up to 2^52 every index + 1 is a
+/// new instant in f64; beyond, `next_sample += 1.0` can leave it where it was and a step
+/// would never pass the sample (at 500 Hz, 285 000 years of simulated time).
+const MAX_SAMPLE_INDEX: f64 = 4_503_599_627_370_496.0;
+
+/// The index of the first sample instant strictly after `time`, or why there is none.
+fn first_sample_after(time: f64, rate: f64) -> Result<f64, String> {
+    if !time.is_finite() {
+        return Err(format!("time = {time} must be finite"));
+    }
+    if time * rate >= MAX_SAMPLE_INDEX {
+        return Err(format!(
+            "t = {time} s is beyond the encoders' clock at {rate} Hz (its sample index would \
+             pass 2^52, where consecutive instants are no longer distinct)"
+        ));
+    }
+    Ok((time * rate + SNAP).floor() + 1.0)
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Qbmove {
     params: QbmoveParams,
@@ -100,9 +119,8 @@ impl Qbmove {
     ) -> Result<Self, String> {
         let (q, q_dot) = shaft;
         params.validate()?;
-        if !start_time.is_finite() {
-            return Err(format!("start time = {start_time} must be finite"));
-        }
+        let next_sample =
+            first_sample_after(start_time, params.rate_meas).map_err(|e| format!("start {e}"))?;
         let refs = command.motor_refs(&params)?;
         let mut dev = Qbmove {
             params,
@@ -111,12 +129,31 @@ impl Qbmove {
             refs,
             time: start_time,
             measured: [refs[0], refs[1], q, 0.0, 0.0, q_dot],
-            next_sample: (start_time * params.rate_meas + SNAP).floor() + 1.0,
+            next_sample,
             noise,
             rng: noise_stream(noise.seed, NOISE_STREAM),
         };
         dev.sample(q, q_dot);
         Ok(dev)
+    }
+
+    /// For a device restored from bytes: valid parameters, a finite state, and an encoder
+    /// clock whose next sample is the first after the device's time (as `new` and `step`
+    /// leave it), so that a doctored one cannot make a step sample without end.
+    pub fn check_restored(&self) -> Result<(), String> {
+        self.params.validate()?;
+        let expected = first_sample_after(self.time, self.params.rate_meas)?;
+        if (self.next_sample - expected).abs() > 1.0 {
+            return Err(format!(
+                "the encoders' clock (sample {}) does not belong to a device at t = {} s",
+                self.next_sample, self.time
+            ));
+        }
+        let mut state = self.theta.iter().chain(&self.omega).chain(&self.refs);
+        if !state.all(|x| x.is_finite()) || !self.measured.iter().all(|x| x.is_finite()) {
+            return Err("the restored motors or encoders are not finite".to_string());
+        }
+        Ok(())
     }
 
     pub fn params(&self) -> &QbmoveParams {
@@ -265,5 +302,40 @@ impl Qbmove {
         let w = h / 6.0;
         self.theta = [0, 1].map(|i| x[i] + w * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]));
         self.omega = [0, 1].map(|i| v[i] + w * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]));
+    }
+}
+
+#[cfg(test)]
+mod restore_tests {
+    use super::*;
+
+    #[test]
+    fn a_start_past_the_encoders_clock_and_a_doctored_clock_are_refused() {
+        let p = QbmoveParams::qbmove();
+        let cmd = Command::EqStiffness {
+            eq: 0.0,
+            stiffness: 5.0,
+        };
+        // 1e15 s at 500 Hz is sample 5e17 > 2^52: `next_sample += 1.0` would stand still.
+        let err = Qbmove::new(p, cmd, 0.0, 1e15).unwrap_err();
+        assert!(err.contains("2^52"), "{err}");
+        let dev = Qbmove::new(p, cmd, 0.0, 2.0).unwrap();
+        assert_eq!(dev.check_restored(), Ok(()));
+        let mut doctored = dev.clone();
+        doctored.next_sample -= 100.0; // a hundred samples behind its time
+        assert!(
+            doctored
+                .check_restored()
+                .unwrap_err()
+                .contains("encoders' clock")
+        );
+        let mut doctored = dev;
+        doctored.omega[1] = f64::NAN;
+        assert!(
+            doctored
+                .check_restored()
+                .unwrap_err()
+                .contains("not finite")
+        );
     }
 }

@@ -195,7 +195,8 @@ fn qbmove_signal(k: usize, i: usize) -> f64 {
     match i {
         0..=2 => 0.3 * s,
         3 => 0.4 + 0.2 * s,
-        4 => 8.0 + 2.0 * s,
+        // stiffness_ref about the default 8, inside the device's range (up to 9.3 N.m/rad).
+        4 => 8.0 + 1.0 * s,
         _ => 0.05 * s,
     }
 }
