@@ -151,8 +151,7 @@ def ideal_specs(name: str, ke: float = KE_ID, jm: float = JM_BELIEVED, *,
     # A variant's own ke (grasp_case_e's "ke=30") gives way to the identified joint too; the
     # variants that then coincide are run once (run_specs).
     variants = [dataclasses.replace(v, plant={**v.plant, **joint},
-                                    label=f"{v.label} (ke identified)" if "ke" in v.plant
-                                    else v.label)
+                                    label="ke identified" if "ke" in v.plant else v.label)
                 for v in scenario.variants]
     scenario = dataclasses.replace(scenario, plant={**scenario.plant, **joint},
                                    variants=variants)
@@ -397,7 +396,7 @@ def figure(name: str, label: str, ideal: dict, qb: dict, joint: Joint, path: Pat
     for ax in axes:
         ax.legend(fontsize=7, loc="upper right")
     axes[-1].set_xlabel("time [s]")
-    axes[0].set_title(f"{name} ({label}): Qbmove VSA + torque bridge vs ideal joint")
+    axes[0].set_title(f"{name}, {label}: Qbmove + bridge vs ideal joint", fontsize=10)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -543,12 +542,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results") / "qbmove")
     parser.add_argument("--plant", choices=tuple(PLANT_FILES), default="3d")
     parser.add_argument("--kind", choices=("nominal", "actual", "both"), default="both")
-    parser.add_argument("--no-investigation", action="store_true",
-                        help="skip the stiffness-setting sweep (fly the report's setting only)")
+    parser.add_argument("--settings", default=",".join(f"{s:g}" for s in SETTINGS),
+                        help="the stiffness settings the oscillation's investigation tries, "
+                             "comma-separated [N.m/rad] (empty: none, the report's setting "
+                             "only)")
     args = parser.parse_args(argv)
     kinds = ("nominal", "actual") if args.kind == "both" else (args.kind,)
+    settings = tuple(float(x) for x in args.settings.split(",") if x.strip())
     run_all(args.out, plant=args.plant, kinds=kinds, names=tuple(args.names),
-            investigate_settings=() if args.no_investigation else SETTINGS)
+            investigate_settings=settings)
     print(f"metrics: {args.out / f'metrics_{args.plant}.md'}")
     return 0
 
