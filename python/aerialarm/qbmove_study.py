@@ -184,8 +184,11 @@ def fly(spec, joint: Joint | None = None, *, plant: str = "3d",
     """One run with the controller and settings of `spec` (an ideal run's): on the ideal
     linear-elastic joint (`joint` None) or on the Qbmove at `joint`'s setting through the
     bridge with `joint`'s identified model. Returns the signals (SIGNALS, one row per
-    communication point), the verdict and the plant's parameters. The device's encoder noise is on in the actual
-    runs (`device_noise` overrides), seeded by the plant's `noise_seed`."""
+    communication point), the verdict and the plant's parameters. The device's encoder
+    noise is on in the actual runs (`device_noise` overrides), seeded by the plant's
+    `noise_seed`. The verdict is the runner's (master.py: the position error 1 m beyond
+    its initial value, the attitude past π) and, in 3D, study3d's (Plane-B off by 1 m beyond
+    the 0.5 m start, the roll past π/2)."""
     from . import CONTROLLER_FMU
 
     qbmove = joint is not None
