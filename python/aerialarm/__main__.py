@@ -1,7 +1,8 @@
 """The `aerialarm` command (also `python -m aerialarm`): `aerialarm run [NAME ...]`,
 `aerialarm list`, `aerialarm check FILE`, `aerialarm byoc CONTROLLER.fmu`,
 `aerialarm study SCENARIO -n N` (Monte Carlo on Dask), `aerialarm identify` (the joint's
-stiffness and damping from a free swing, docs/qbmove.md).
+stiffness and damping from a free swing, docs/qbmove.md), `aerialarm run3d` (the 3D check),
+`aerialarm qbmove` (the studies with the Qbmove VSA as the joint).
 
 `--fmu-dir DIR`, anywhere on the line, reads the FMUs from DIR (as AERIALARM_FMU_DIR does).
 """
@@ -69,7 +70,15 @@ def main(argv: list[str] | None = None) -> int:
     run3d = sub.add_parser("run3d", help="the 3D check: grasp and oscillation on "
                                          "AerialArm3DPlant vs the planar plant (study3d)")
     run3d.add_argument("--out", type=Path, default=Path("results"))
+    qbmove = sub.add_parser("qbmove", help="the report's grasp and oscillation with the Qbmove "
+                                           "VSA as the joint, on AerialArm3DQbmove "
+                                           "(docs/qbmove.md)", add_help=False)
+    qbmove.add_argument("rest", nargs=argparse.REMAINDER)
     args, extra = parser.parse_known_args(argv)
+    if args.command == "qbmove":
+        from .qbmove_study import main as qbmove_main
+
+        return qbmove_main(argv[argv.index("qbmove") + 1:])
     if args.command == "byoc":
         from .hosts.byoc import main as byoc_main
 
