@@ -27,14 +27,11 @@ import numpy as np
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from . import CONTROLLER_FMU, PLANT_FMU, native
+from . import CONTROLLER_FMU, PLANT_FMU, declared, native
 from .fmu import Fmu, describe, unpacked
 from .isolation import FmuCrashed, run_in_child
 from .scenario import Scenario, Variant, deviated, label_key, whole_steps
 
-STATE = ["x1", "z1", "theta1", "theta12", "theta1m",
-         "x1_dot", "z1_dot", "theta1_dot", "theta12_dot", "theta1m_dot"]
-MEASURED = [name + "_meas" for name in STATE]
 CONTROL = ["u_t", "u_r", "tau"]
 APPLIED = [name + "_applied" for name in CONTROL]
 DESIRED = ["x1_d", "z1_d", "theta12_d"]
@@ -42,6 +39,13 @@ MODEL_PARAMETERS = ["g", "m1", "mm", "m2", "J1", "J2", "Jm", "d2x", "d2z", "dex"
                     "dGz", "ke"]
 #: The flat outputs and their desired counterparts.
 FLAT = [("x1", "x1_d"), ("z1", "z1_d"), ("theta12", "theta12_d")]
+
+
+def __getattr__(name: str):
+    """`STATE` and `MEASURED`: the plant FMU's own declaration (see `declared`)."""
+    if name in ("STATE", "MEASURED"):
+        return getattr(declared, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 #: Beyond these the closed loop has lost the vehicle: the run stops with an "unstable"
 #: verdict instead of integrating a tumbling drone to overflow. The position bound counts
@@ -201,7 +205,9 @@ def co_simulate(spec: RunSpec, plant_fmu=PLANT_FMU, controller_fmu=CONTROLLER_FM
     except FmuCrashed as crash:
         which = "controller FMU" if is_project_fmu(plant_fmu) else \
             "plant FMU" if is_project_fmu(controller_fmu) else "plant or controller FMU"
-        names = ["time"] + STATE + MEASURED + APPLIED + ["xe", "ze"] + CONTROL + DESIRED
+        state = [n for n, _ in declared.plant_state(plant_fmu)]
+        names = (["time"] + state + [f"{n}_meas" for n in state] + APPLIED + ["xe", "ze"]
+                 + CONTROL + DESIRED)
         return RunResult(spec=spec, signals={n: np.empty(0) for n in names},
                          verdict=f"unstable: the {which} crashed: {crash.how}",
                          wall_time=wallclock.perf_counter() - started,
@@ -227,21 +233,24 @@ def _co_simulate(spec: RunSpec, plant_fmu, controller_fmu) -> RunResult:
     except BaseException:
         plant.free()
         raise
-    recorded = STATE + MEASURED + APPLIED + ["xe", "ze"]
+    # The state the plant being run declares; the controller reads it under the same names.
+    state = [n for n, _ in declared.plant_state(plant_fmu)]
+    measured = [f"{n}_meas" for n in state]
+    recorded = state + measured + APPLIED + ["xe", "ze"]
     try:
         h = spec.step
         n = whole_steps(spec.duration, h)
         if n is None:
             raise ValueError(f"{spec.study}: step {h} s does not divide the duration "
                              f"{spec.duration} s")
-        meas_vr = [plant.vr(name) for name in MEASURED]
+        meas_vr = [plant.vr(name) for name in measured]
         record_vr = [plant.vr(name) for name in recorded]
-        ctrl_in_vr = [controller.vr(name) for name in STATE]
+        ctrl_in_vr = [controller.vr(name) for name in state]
         ctrl_out_vr = [controller.vr(name) for name in CONTROL + DESIRED]
         plant_in_vr = [plant.vr(name) for name in CONTROL]
         # Initial values propagate before the controller leaves initialization mode, so its
         # own states (thrust and torque integrators) start consistent with the plant.
-        controller.set(**dict(zip(STATE, plant.reals(MEASURED))))
+        controller.set(**dict(zip(state, plant.reals(measured))))
         controller.exit_initialization()
     except BaseException:
         plant.free()
@@ -250,7 +259,7 @@ def _co_simulate(spec: RunSpec, plant_fmu, controller_fmu) -> RunResult:
     p_slave, c_slave = plant.slave, controller.slave
     rows = np.full((n + 1, 1 + len(recorded) + len(CONTROL) + len(DESIRED)), np.nan)
     verdict, last = "stable", n
-    x1_i, z1_i, th1_i = STATE.index("x1"), STATE.index("z1"), STATE.index("theta1")
+    x1_i, z1_i, th1_i = state.index("x1"), state.index("z1"), state.index("theta1")
     bound = None
     try:
         for k in range(n + 1):

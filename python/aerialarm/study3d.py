@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import fmu_dir
+from . import declared, fmu_dir
 from .fmu import Fmu
 
 PLANT_3D_FILE = "AerialArm3DPlant.fmu"
@@ -31,9 +31,6 @@ PLANE_B_FILE = "PlaneBHoverController.fmu"
 PLANT_FILE = "AerialArmPlant.fmu"
 CONTROLLER_FILE = "AerialArmController.fmu"
 
-#: The contract's state (interface.md): the plant's `<name>_meas` feed the controller's `<name>`.
-STATE = ("x1", "z1", "theta1", "theta12", "theta1m",
-         "x1_dot", "z1_dot", "theta1_dot", "theta12_dot", "theta1m_dot")
 CONTROL = ("u_t", "u_r", "tau")
 #: What the Plane-B controller reads (as the plant's `<name>_meas`).
 PLANE_B_MEASURED = ("y1", "y1_dot", "roll", "yaw", "roll_dot", "yaw_dot", "theta1", "theta12")
@@ -82,8 +79,8 @@ def _closed_loop(plant: Fmu, controller: Fmu, plane_b: Fmu | None, n: int, h: fl
                  rec_a: dict, rec_b: dict) -> str:
     """Steps the loop n times, recording each point; returns "" or the error that ended it."""
     for k in range(n + 1):
-        meas = plant.reals([f"{s}_meas" for s in STATE])
-        controller.set(**dict(zip(STATE, meas)))
+        meas = plant.reals(declared.MEASURED)
+        controller.set(**dict(zip(declared.STATE, meas)))
         u = controller.reals(CONTROL)
         plant.set(**dict(zip(CONTROL, u)))
         if plane_b is not None:
@@ -116,7 +113,7 @@ def _run(plant_path: Path, plant_values: dict, controller_values: dict,
         controller = Fmu(fmu_dir() / CONTROLLER_FILE, controller_values, stop_time=duration,
                          instance_name="controller", initialize=False)
         units.append(controller)
-        controller.set(**dict(zip(STATE, plant.reals([f"{s}_meas" for s in STATE]))))
+        controller.set(**dict(zip(declared.STATE, plant.reals(declared.MEASURED))))
         controller.exit_initialization()
         plane_b = None
         if plane_b_path is not None:

@@ -12,7 +12,7 @@ import functools
 
 import numpy as np
 
-from .. import CONTROLLER_FMU, PLANT_FMU
+from .. import CONTROLLER_FMU, PLANT_FMU, declared
 from ..metrics import run_metrics
 from ..runner import plant_limits
 from . import HOVER_CONTROLLER_FMU, HOVER_SSP, SSP, ecos, fmpy_ssp, libcosim, reference
@@ -24,8 +24,7 @@ SYSTEMS = {"AerialArm": (SSP, CONTROLLER_FMU),
 #: Split for the metrics: the grasp instant of the system files' study.
 SPLIT = 2.67
 #: The flat outputs and the rest of the state compared between runs.
-COMPARED = ["x1", "z1", "theta1", "theta12", "theta1m", "x1_dot", "z1_dot", "theta1_dot",
-            "theta12_dot", "theta1m_dot"]
+COMPARED = declared.STATE
 
 
 #: The ways `run` knows.

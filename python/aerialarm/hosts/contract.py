@@ -12,9 +12,8 @@ from pathlib import Path
 
 from fmpy import read_model_description
 
-from ..master import CONTROL, DESIRED, MODEL_PARAMETERS, STATE
-
-STATE_UNITS = ["m", "m", "rad", "rad", "rad", "m/s", "m/s", "rad/s", "rad/s", "rad/s"]
+from .. import declared
+from ..master import CONTROL, DESIRED, MODEL_PARAMETERS
 MODEL_UNITS = ["m/s2", "kg", "kg", "kg", "kg.m2", "kg.m2", "kg.m2", "m", "m", "m", "m", "m",
                "m", "N.m/rad"]
 
@@ -33,7 +32,7 @@ class Item:
 
 CONTRACT: list[Item] = (
     [Item(n, "input", "Real", u, True, "measured state, wired from the plant's *_meas")
-     for n, u in zip(STATE, STATE_UNITS)]
+     for n, u in zip(declared.STATE, declared.STATE_UNITS)]
     + [Item(n, "input", "Real", u, False, "reference inputs, used only with trajectory = 3")
        for n, u in zip(["x1_ref", "z1_ref", "theta12_ref"], ["m", "m", "rad"])]
     + [Item(n, "output", "Real", u, True, "plant inputs")
