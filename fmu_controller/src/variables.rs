@@ -19,21 +19,7 @@ const M: Params = NOMINAL.model;
 /// Every input the control law reads at the same instant: u_r (and τ in Case-E) depend on
 /// all of them directly; the references only matter with `trajectory` = 3, but the
 /// declaration is static.
-const ALL_INPUTS: &[&str] = &[
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-    "x1_ref",
-    "z1_ref",
-    "theta12_ref",
-];
+const ALL_INPUTS: &[&str] = &aerial_arm::control::CONTROLLER_INPUT_NAMES;
 
 variables! {
     /// The table, in `ModelVariables` order.

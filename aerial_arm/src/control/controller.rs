@@ -58,6 +58,21 @@ pub const MEASURED_OUTPUT_NAMES: [&str; 10] = [
 /// The FMI names of the reference inputs, in the order of the `refs` arrays.
 pub const REFERENCE_NAMES: [&str; 3] = ["x1_ref", "z1_ref", "theta12_ref"];
 
+/// Every input of a controller of the contract: the measured state, then the references.
+pub const CONTROLLER_INPUT_NAMES: [&str; 13] = {
+    let mut all = [""; 13];
+    let mut i = 0;
+    while i < 13 {
+        all[i] = if i < 10 {
+            MEASUREMENT_NAMES[i]
+        } else {
+            REFERENCE_NAMES[i - 10]
+        };
+        i += 1;
+    }
+    all
+};
+
 /// Instants within this of t_g count as t_g (the plant uses the same tolerance), so that a
 /// communication grid that reaches t_g up to rounding switches exactly there.
 const TIME_SNAP: f64 = 1e-9;

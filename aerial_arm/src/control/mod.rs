@@ -50,8 +50,8 @@ pub mod zoh;
 
 pub use config::{ControllerConfig, GraspShape, Oscillation, Trajectory};
 pub use controller::{
-    ControlOutputs, Controller, ControllerStates, MEASURED_OUTPUT_NAMES, MEASUREMENT_NAMES,
-    REFERENCE_NAMES,
+    CONTROLLER_INPUT_NAMES, ControlOutputs, Controller, ControllerStates, MEASURED_OUTPUT_NAMES,
+    MEASUREMENT_NAMES, REFERENCE_NAMES,
 };
 pub use hod::Extension;
 pub use jet::Jet;

@@ -14,19 +14,8 @@
 
 use model_description::Knowns;
 
-const MEASURED: &[&str] = &[
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-];
-const REFERENCES: &[&str] = &["x1_ref", "z1_ref", "theta12_ref"];
+const MEASURED: &[&str] = &aerial_arm::control::MEASUREMENT_NAMES;
+const REFERENCES: &[&str] = &aerial_arm::control::REFERENCE_NAMES;
 const MODEL: &[&str] = &[
     "elastic_joint",
     "g",

@@ -111,21 +111,7 @@ const CONTROLLER_PARAMETERS: &[(&str, Value)] = &[
 ];
 
 /// The controller interface's inputs: the measured state, then the references.
-const CONTROLLER_INPUTS: &[&str] = &[
-    "x1",
-    "z1",
-    "theta1",
-    "theta12",
-    "theta1m",
-    "x1_dot",
-    "z1_dot",
-    "theta1_dot",
-    "theta12_dot",
-    "theta1m_dot",
-    "x1_ref",
-    "z1_ref",
-    "theta12_ref",
-];
+const CONTROLLER_INPUTS: &[&str] = &aerial_arm::control::CONTROLLER_INPUT_NAMES;
 
 pub static CONTROLLER: Target = Target {
     name: "AerialArmController",
