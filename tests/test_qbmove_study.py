@@ -257,3 +257,13 @@ def test_the_actual_runs_read_the_devices_noisy_encoders(built):
     _, nominal = ideal_specs("oscillation_case_e", joint.ke, kind="nominal", duration=0.1)
     s = fly(nominal[0], joint)["signals"]
     assert np.array_equal(s["theta12_read"], s["theta12"])
+
+
+def test_the_qbmove_subcommand_runs_the_study_module(capsys):
+    # `aerialarm qbmove` hands its options to the study's own parser (as run.sh calls it).
+    from aerialarm.__main__ import main
+
+    with pytest.raises(SystemExit) as done:
+        main(["qbmove", "--help"])
+    assert done.value.code == 0
+    assert "aerialarm.qbmove_study" in capsys.readouterr().out
