@@ -44,7 +44,7 @@ pub struct Params {
 }
 
 /// The FMI names of the model parameters every FMU of this project declares (the plant's
-/// truth, the controllers' belief), in the order of [`Params::from_named`].
+/// truth, the controllers' belief), in the order of [`Params::from_array`].
 pub const MODEL_PARAMETER_NAMES: [&str; 14] = [
     "g", "m1", "mm", "m2", "J1", "J2", "Jm", "d2x", "d2z", "dex", "dez", "dGx", "dGz", "ke",
 ];
@@ -71,11 +71,6 @@ impl Params {
             dgz,
             ke,
         }
-    }
-
-    /// The parameters whose FMI names (`MODEL_PARAMETER_NAMES`) `value` resolves.
-    pub fn from_named(elastic_joint: bool, value: impl FnMut(&str) -> f64) -> Self {
-        Self::from_array(elastic_joint, MODEL_PARAMETER_NAMES.map(value))
     }
 
     /// Table I's nominal values for the given case (`const`, so FMU variable tables can take

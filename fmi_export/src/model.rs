@@ -41,22 +41,6 @@ impl Values {
         }
         values
     }
-
-    /// The Real variable `name` of `description`. Meant for initialization, where reading
-    /// parameters by name keeps model code free of value references; a name the table does not
-    /// declare as a Real is a declaration bug and panics (the layer reports it as an error).
-    pub fn real_named(&self, description: &ModelDescription, name: &str) -> f64 {
-        let variable = description
-            .by_name(name)
-            .filter(|v| v.ty == model_description::VarType::Real)
-            .unwrap_or_else(|| {
-                panic!(
-                    "{} declares no Real variable {name}",
-                    description.info.model_name
-                )
-            });
-        self.reals[variable.vr as usize]
-    }
 }
 
 /// Typed access by the handles of [`model_description::variables!`]: `values[U_T]` is an
