@@ -4,8 +4,8 @@
 //! A test binary installs the instrumented allocator with
 //! `#[global_allocator] static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;` and
 //! then brackets code with [`measure`]. The counters are process-wide, so each such test
-//! binary holds a single `#[test]` (nothing else allocates while it measures) and never
-//! prints inside a measured region.
+//! binary is a plain program (`harness = false`, one thread: libtest's main thread
+//! allocates while it waits) and never prints inside a measured region.
 
 use std::alloc::System;
 

@@ -24,7 +24,14 @@ use aerial_arm::control::MEASUREMENT_NAMES as MEASURED;
 
 type Cycle = fn(&mut fmi_host::Instance<'_>, &Exchange<'_>, &[f64], f64, f64, &mut [f64]);
 
-#[test]
+/// Run by `cargo test` as a plain program (`harness = false`): libtest's own threads
+/// would allocate now and then while a region is measured (the counters are process-wide),
+/// which made the check fail on a loaded machine.
+fn main() {
+    steps_allocate_nothing_and_an_instance_is_under_64_kib();
+    println!("controller_fmu_heap: ok");
+}
+
 fn steps_allocate_nothing_and_an_instance_is_under_64_kib() {
     let fmu = Fmu::from_api(fmi_host::in_process_api!());
     let inputs = reals(&DESCRIPTION, &MEASURED);

@@ -12,7 +12,14 @@ use perf::study::{STEP, STEPS, Study};
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-#[test]
+/// Run by `cargo test` as a plain program (`harness = false`): libtest's own threads
+/// would allocate now and then while a region is measured (the counters are process-wide),
+/// which made the check fail on a loaded machine.
+fn main() {
+    a_closed_loop_study_allocates_nothing();
+    println!("native_heap: ok");
+}
+
 fn a_closed_loop_study_allocates_nothing() {
     let refs = [0.0; 3];
     let mut report = Vec::new();

@@ -21,7 +21,14 @@ static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 const INSTANCE_LIMIT: isize = 64 * 1024;
 
-#[test]
+/// Run by `cargo test` as a plain program (`harness = false`): libtest's own threads
+/// would allocate now and then while a region is measured (the counters are process-wide),
+/// which made the check fail on a loaded machine.
+fn main() {
+    steps_allocate_nothing_and_an_instance_is_under_64_kib();
+    println!("plant_fmu_heap: ok");
+}
+
 fn steps_allocate_nothing_and_an_instance_is_under_64_kib() {
     let fmu = Fmu::from_api(fmi_host::in_process_api!());
     let inputs = reals(&DESCRIPTION, &["u_t", "u_r", "tau"]);

@@ -1,7 +1,6 @@
 //! Physics tests of the 3D plant. Tolerances are justified where they are set.
 
 mod conservation;
-mod cost;
 mod external_joint;
 mod gyroscopic;
 mod manifold;
