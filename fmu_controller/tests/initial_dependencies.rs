@@ -12,7 +12,8 @@ use fmi_export::{FmuModel, Values};
 use fmu_controller::ControllerFmu;
 use fmu_controller::variables::*;
 use fmu_test_kit::Recorder;
-use fmu_test_kit::controller_initial::{OFF_POSE, are_observed, contract_bases, off_pose, reals};
+use fmu_test_kit::controller_initial::{OFF_POSE, contract_bases, off_pose, reals};
+use fmu_test_kit::initial_dependencies::are_observed;
 use model_description::ModelDescription;
 
 fn bases() -> Vec<Values> {

@@ -9,7 +9,8 @@
 use fmi_export::Values;
 use fmu_hover_controller::HoverFmu;
 use fmu_hover_controller::variables::*;
-use fmu_test_kit::controller_initial::{are_observed, contract_bases, off_pose};
+use fmu_test_kit::controller_initial::{contract_bases, off_pose};
+use fmu_test_kit::initial_dependencies::are_observed;
 
 fn bases() -> Vec<Values> {
     contract_bases::<HoverFmu>()

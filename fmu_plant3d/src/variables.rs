@@ -8,7 +8,6 @@
 
 mod knowns;
 
-use aerial_arm::params::MODEL_PARAMETER_NAMES;
 use aerial_arm::plant3d::{OutOfPlane, OutOfPlaneLimits};
 use fmu_plant::planar::{Planar, entries as planar};
 use model_description::declare::{input, non_negative, output, param};
@@ -323,21 +322,7 @@ pub const INITIAL_B: Reals<6> = Reals::span(Y1_0, YAW_DOT_0).named(
 );
 
 /// The planar plant's configuration in this table (read as AerialArmPlant reads its own).
-pub const PLANAR: Planar = Planar {
-    elastic_joint: ELASTIC_JOINT,
-    model: Reals::span(G, KE).named(&VARIABLES, MODEL_PARAMETER_NAMES),
-    limits_enabled: LIMITS_ENABLED,
-    limits: Reals::span(U_T_MIN, TAU_MAX).named(&VARIABLES, planar::LIMIT_NAMES),
-    grasp_enabled: GRASP_ENABLED,
-    grasp: Reals::span(T_G, T_I).named(&VARIABLES, planar::GRASP_NAMES),
-    noise_enabled: NOISE_ENABLED,
-    noise_seed: NOISE_SEED,
-    sampling_enabled: SAMPLING_ENABLED,
-    rates: Reals::span(RATE_POS, RATE_ATT).named(&VARIABLES, planar::RATE_NAMES),
-    noise: Reals::span(NOISE_POS, NOISE_JOINT_DOT).named(&VARIABLES, planar::NOISE_NAMES),
-    initial: Reals::span(X1_0, THETA1M_DOT_0).named(&VARIABLES, planar::INITIAL_NAMES),
-    integration_step: INTEGRATION_STEP,
-};
+pub const PLANAR: Planar = fmu_plant::planar_handles!(VARIABLES);
 
 pub static INFO: ModelInfo = fmi_export::project_info(
     "AerialArm3DPlant",

@@ -1,12 +1,12 @@
 //! The initial-dependency check of a controller of the contract (`docs/interface.md`): the
-//! bases every such controller is perturbed from, and the check itself (see
-//! `fmi_export::initial_dependencies`). The bases turn the switches every contract
+//! bases every such controller is perturbed from (the check is
+//! [`crate::initial_dependencies::are_observed`]). The bases turn the switches every contract
 //! controller hides a dependency behind: the trajectories that move the desired outputs,
 //! both joints, and a grasp at the start with the object's mass known (trajectory 0 allows
 //! it), all from a measured state off the desired one. A controller adds the bases of its
 //! own switches.
 
-use fmi_export::initial_dependencies::{base, check, observe, set};
+use fmi_export::initial_dependencies::{base, set};
 use fmi_export::{FmuModel, Values};
 use model_description::{ModelDescription, Start};
 
@@ -75,20 +75,4 @@ pub fn contract_bases<M: FmuModel>() -> Vec<Values> {
             flags(md, v, &[("elastic_joint", true)]);
         }),
     ]
-}
-
-/// `M`'s declared initial dependencies are what its initial outputs are observed to be
-/// computed from across `bases`; with `SHOW_OBSERVED` set, what each base shows is printed.
-pub fn are_observed<M: FmuModel>(bases: &[Values]) {
-    if std::env::var_os("SHOW_OBSERVED").is_some() {
-        for b in bases {
-            for (u, ks) in observe::<M>(b) {
-                eprintln!("{u}: {ks:?}");
-            }
-            eprintln!("--");
-        }
-    }
-    if let Err(problems) = check::<M>(bases) {
-        panic!("{problems:#?}");
-    }
 }
