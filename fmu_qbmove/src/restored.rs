@@ -35,9 +35,7 @@ pub fn check(device: &Qbmove) -> Result<(), String> {
 
 fn in_declared_range(handle: Real, v: f64) -> Result<(), String> {
     let var = DESCRIPTION
-        .variables
-        .iter()
-        .find(|x| x.ty == VarType::Real && x.vr == handle.0)
+        .variable(VarType::Real, handle.0)
         .expect("a handle names a declared Real");
     let (lo, hi) = (
         var.min.unwrap_or(f64::NEG_INFINITY),
