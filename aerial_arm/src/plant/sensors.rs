@@ -85,13 +85,15 @@ pub struct Sensors {
 }
 
 impl Sensors {
-    /// Sensors at `start_time`, where the first sample is taken from `truth`.
+    /// Sensors at `start_time`, where the first sample is taken from `truth`; a start the
+    /// clocks cannot count from ([`Sensors::check_time`]) is refused.
     pub fn new(
         config: SensorConfig,
         elastic_joint: bool,
         start_time: f64,
         truth: &[f64; 10],
-    ) -> Self {
+    ) -> Result<Self, String> {
+        Self::check_time(&config, start_time)?;
         let (rate_pos, rate_att) = clock_rates(&config);
         let position_rng = noise_stream(config.seed, 0);
         let attitude_rng = noise_stream(config.seed, 1);
@@ -107,12 +109,12 @@ impl Sensors {
         };
         sensors.sample_positions(truth);
         sensors.sample_attitude(truth);
-        sensors
+        Ok(sensors)
     }
 
     /// Refuses a time at which the configured clocks' sample indices pass
     /// [`MAX_SAMPLE_INDEX`]: a start time of 1e300 s, or a restored state's.
-    pub fn check_time(config: &SensorConfig, time: f64) -> Result<(), String> {
+    fn check_time(config: &SensorConfig, time: f64) -> Result<(), String> {
         let (rate_pos, rate_att) = clock_rates(config);
         let fastest = rate_pos.max(rate_att);
         if time * fastest >= MAX_SAMPLE_INDEX {
@@ -269,7 +271,7 @@ mod restored_tests {
         let mut config = SensorConfig::ideal();
         config.sampling_enabled = true;
         config.noise_enabled = true;
-        let mut sensors = Sensors::new(config, true, 0.0, &[0.1; 10]);
+        let mut sensors = Sensors::new(config, true, 0.0, &[0.1; 10]).unwrap();
         // As a run leaves them after 0.25 s of 1 ms steps.
         for k in 1..=250 {
             sensors.fire(k as f64 * 1e-3, &[0.2; 10]);

@@ -62,7 +62,6 @@ impl Plant {
         if !start_time.is_finite() {
             return Err(format!("start time = {start_time} must be finite"));
         }
-        Sensors::check_time(&config.sensors, start_time)?;
         let (mut q, mut qd) = config.initial;
         if !config.params.elastic_joint {
             q[THETA1M] = q[THETA12];
@@ -78,7 +77,7 @@ impl Plant {
             Some(_) => GraspPhase::Pending,
         };
         let truth = join(&q, &qd);
-        let sensors = Sensors::new(config.sensors, params.elastic_joint, start_time, &truth);
+        let sensors = Sensors::new(config.sensors, params.elastic_joint, start_time, &truth)?;
         let mut plant = Plant {
             config,
             params,

@@ -51,7 +51,7 @@ impl Sensors3 {
         start_time: f64,
         plane_a: &[f64; 10],
         plane_b: &[f64; 6],
-    ) -> Self {
+    ) -> Result<Self, String> {
         let mut sigma = [0.0; 10];
         for (slot, level) in SLOTS.iter().zip(LEVEL_OF) {
             sigma[*slot] = config.sigma[level];
@@ -61,11 +61,11 @@ impl Sensors3 {
             sigma,
             ..config
         };
-        Sensors3 {
-            plane_a: Sensors::new(config, elastic_joint, start_time, plane_a),
+        Ok(Sensors3 {
+            plane_a: Sensors::new(config, elastic_joint, start_time, plane_a)?,
             // `true`: no slot is a copy of another (that is Case-R's θ1m = θ12 in Plane-A).
-            plane_b: Sensors::new(b_config, true, start_time, &slots(plane_b)),
-        }
+            plane_b: Sensors::new(b_config, true, start_time, &slots(plane_b))?,
+        })
     }
 
     /// Both instances have the same rates, hence the same instants.

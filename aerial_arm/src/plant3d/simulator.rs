@@ -64,7 +64,6 @@ impl Plant3 {
         if !start_time.is_finite() {
             return Err(format!("start time = {start_time} must be finite"));
         }
-        crate::plant::sensors::Sensors::check_time(&config.planar.sensors, start_time)?;
         let planar = &config.planar;
         let (q, mut qd) = planar.initial;
         let mut q = q;
@@ -88,7 +87,7 @@ impl Plant3 {
             start_time,
             &state.plane_a(),
             &state.plane_b(),
-        );
+        )?;
         let mut plant = Plant3 {
             config,
             params,
