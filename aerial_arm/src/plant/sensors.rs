@@ -27,7 +27,7 @@ pub(crate) const SNAP: f64 = 1e-9;
 /// The last sample index a clock may reach: up to 2^52 every integer, hence every instant
 /// k / rate, is distinct in f64; beyond, `k + 1` can name the same instant as `k` and a
 /// clock would never pass the time (at 500 Hz this is 285 000 years of simulated time).
-const MAX_SAMPLE_INDEX: f64 = 4_503_599_627_370_496.0;
+pub(crate) const MAX_SAMPLE_INDEX: f64 = 4_503_599_627_370_496.0;
 
 /// A grid of instants k / rate, k ∈ ℕ; the next one not yet taken.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use super::command::Command;
 use super::params::QbmoveParams;
 use crate::plant::NoiseLevels;
-use crate::plant::sensors::{gaussian, noise_stream};
+use crate::plant::sensors::{MAX_SAMPLE_INDEX, gaussian, noise_stream};
 
 /// The stream of the seed the encoders draw from: the plant's sensors draw from streams 0
 /// and 1 of theirs, so a plant and a device given the same seed do not share draws.
@@ -55,11 +55,6 @@ impl EncoderNoise {
 
 /// Instants closer than this are one (as the plant's sensors do).
 const SNAP: f64 = 1e-12;
-
-/// The last sample index the encoders' clock may reach: up to 2^52 every index + 1 is a
-/// new instant in f64; beyond, `next_sample += 1.0` can leave it where it was and a step
-/// would never pass the sample (at 500 Hz, 285 000 years of simulated time).
-const MAX_SAMPLE_INDEX: f64 = 4_503_599_627_370_496.0;
 
 /// The index of the first sample instant strictly after `time`, or why there is none.
 fn first_sample_after(time: f64, rate: f64) -> Result<f64, String> {
